@@ -1,0 +1,159 @@
+//! The sound interval inclusion test (DESIGN §3).
+//!
+//! Predicate: `∃ t ∈ [0, H], c ∈ [c], q ∈ Q(t): |p + t·v(c) − q| < R`, with
+//! `R = rho + rho' + margin`. Time is cut into slices, bisected where undecided. On a slice
+//! `[t0, t1]` the relative position is `X(t) = p + t·v − base − (t − t0)·w` with `v` in the
+//! velocity box of `[c]` and `w` in the secondary's rate box. Two bounds decide a slice:
+//! - box: `X` lies in an interval box; its mignitude norm is a lower bound of `|X|` and its
+//!   magnitude norm an upper bound;
+//! - projection: for a direction `n`, `n·X(t) >= n·p − max n·base + min(t0·m_v, t1·m_v − Δt·M_w)`
+//!   (linear in `t`, so the minimum is at an end), `m_v = min n·v`, `M_w = max n·w`; if that
+//!   bound exceeds `R·|n|` then `|X| >= R` on the whole slice.
+
+use crate::interval::{IBox3, Inclusion, Interval};
+use crate::model::Vec3;
+use crate::real::Real;
+use crate::secondary::Prepared;
+
+/// Most slices one test evaluates (the time-bisection budget).
+pub const MAX_SLICES: usize = 64;
+
+/// Budget of the time bisection.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct TimeBisection {
+    /// Slices evaluated at most per test (`<= MAX_SLICES`).
+    pub max_slices: usize,
+}
+
+impl Default for TimeBisection {
+    fn default() -> Self {
+        Self { max_slices: 16 }
+    }
+}
+
+/// The primary's motion for a box of commands: position `p` and velocity enclosure.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PrimaryMotion {
+    /// Position now.
+    pub position: Vec3,
+    /// Enclosure of `v(c)` over the command box.
+    pub velocity: IBox3,
+}
+
+/// Outcome of one slice.
+enum Slice {
+    Free,
+    Colliding,
+    Undecided,
+}
+
+/// The three-valued test of a primary motion against one prepared secondary over `[0, horizon]`.
+///
+/// `reach` is `rho + rho' + margin`. Returns `Free` only if no command of the box can come
+/// closer than `reach` to any position the secondary may occupy, at any time of the horizon.
+pub fn test_motion_secondary(
+    primary: &PrimaryMotion,
+    secondary: &Prepared,
+    reach: Real,
+    horizon: Real,
+    budget: TimeBisection,
+) -> Inclusion {
+    let reach2_up = (reach * reach).next_up();
+    let reach2_down = (reach * reach).next_down();
+    let mut stack = [(0.0, 0.0); MAX_SLICES + 1];
+    stack[0] = (0.0, horizon);
+    let mut len = 1;
+    let mut evaluations = 0;
+    let max = budget.max_slices.clamp(1, MAX_SLICES);
+    let mut undecided = false;
+    while len > 0 {
+        len -= 1;
+        let (t0, t1) = stack[len];
+        evaluations += 1;
+        match slice(primary, secondary, reach2_up, reach2_down, t0, t1) {
+            Slice::Free => {}
+            Slice::Colliding => return Inclusion::Colliding,
+            Slice::Undecided if evaluations + len + 2 <= max => {
+                let m = 0.5 * (t0 + t1);
+                stack[len] = (m, t1);
+                stack[len + 1] = (t0, m);
+                len += 2;
+            }
+            Slice::Undecided => undecided = true,
+        }
+    }
+    if undecided {
+        Inclusion::Undecided
+    } else {
+        Inclusion::Free
+    }
+}
+
+/// Lower bound of the distance `|X(t)|` over `[0, horizon]` minus `reach` (negative when a
+/// collision cannot be excluded), from `slices` uniform slices.
+pub fn clearance_motion_secondary(primary: &PrimaryMotion, secondary: &Prepared, reach: Real, horizon: Real, slices: usize) -> Real {
+    let n = slices.max(1);
+    let mut best = Real::INFINITY;
+    for i in 0..n {
+        let t0 = horizon * i as Real / n as Real;
+        let t1 = horizon * (i + 1) as Real / n as Real;
+        best = best.min(slice_distance_lower(primary, secondary, t0, t1));
+    }
+    best - reach
+}
+
+fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> (IBox3, crate::secondary::Affine) {
+    let a = s.enclose(t0, t1);
+    let t = Interval::new_unchecked(t0, t1);
+    let tau = Interval::point(t1) - Interval::point(t0);
+    let tau = Interval::new_unchecked(0.0, tau.hi);
+    (IBox3::point(p.position) + p.velocity.mul_interval(t) - a.base - a.rate.mul_interval(tau), a)
+}
+
+fn slice(p: &PrimaryMotion, s: &Prepared, reach2_up: Real, reach2_down: Real, t0: Real, t1: Real) -> Slice {
+    let (x, a) = relative_box(p, s, t0, t1);
+    if x.norm2_lower() >= reach2_up {
+        return Slice::Free;
+    }
+    if x.norm2_upper() < reach2_down {
+        return Slice::Colliding;
+    }
+    let n = x.mid();
+    let n2_up = IBox3::point(n).norm2_upper();
+    if n2_up == 0.0 {
+        return Slice::Undecided;
+    }
+    let lower = projection_lower(p, &a, n, t0, t1);
+    // |X| >= n·X / |n| >= R  ⇐  n·X >= 0 and (n·X)² >= R²·|n|², all rounded the safe way.
+    if lower > 0.0 && (lower * lower).next_down() >= (reach2_up * n2_up).next_up() {
+        Slice::Free
+    } else {
+        Slice::Undecided
+    }
+}
+
+/// Lower bound of `n · X(t)` over the slice (see the module comment).
+fn projection_lower(p: &PrimaryMotion, a: &crate::secondary::Affine, n: Vec3, t0: Real, t1: Real) -> Real {
+    let np = IBox3::point(p.position).support_min(n);
+    let base = (np - a.base.support_max(n)).next_down();
+    let m_v = Interval::point(p.velocity.support_min(n));
+    let m_w = Interval::point(a.rate.support_max(n));
+    let (t0i, t1i) = (Interval::point(t0), Interval::point(t1));
+    let f0 = t0i * m_v;
+    let f1 = t1i * m_v - (t1i - t0i) * m_w;
+    (base + f0.lo.min(f1.lo)).next_down()
+}
+
+/// Lower bound of `|X(t)|` over the slice: the better of the box and projection bounds.
+fn slice_distance_lower(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> Real {
+    let (x, a) = relative_box(p, s, t0, t1);
+    let by_box = crate::real::sqrt(x.norm2_lower()).next_down().max(0.0);
+    let n = x.mid();
+    let norm = crate::real::sqrt(IBox3::point(n).norm2_upper()).next_up();
+    if norm == 0.0 || !norm.is_finite() {
+        return by_box;
+    }
+    let by_projection = (projection_lower(p, &a, n, t0, t1) / norm).next_down();
+    by_box.max(by_projection)
+}

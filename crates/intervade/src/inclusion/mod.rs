@@ -1,0 +1,7 @@
+//! Inclusion tests between the primary's command box and one secondary (DESIGN §3).
+
+mod geometric;
+mod interval_test;
+
+pub use geometric::test_sector_sector;
+pub use interval_test::{clearance_motion_secondary, test_motion_secondary, PrimaryMotion, TimeBisection, MAX_SLICES};

@@ -1,0 +1,195 @@
+//! Closed intervals of [`Real`] with outward rounding.
+//!
+//! Semantics: `docs/intervals.md`. Every operation returns an interval that contains the
+//! exact result of the operation on every pair of real numbers of its operands.
+//! IEEE `+ - * / sqrt` are correctly rounded to nearest, so moving the rounded result one
+//! step outward (`next_down` / `next_up`) encloses the exact value.
+
+use crate::real::{sqrt, Real};
+use core::ops::{Add, Mul, Neg, Sub};
+
+/// A non-empty closed interval `[lo, hi]`, `lo <= hi`, both finite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Interval {
+    /// Lower bound.
+    pub lo: Real,
+    /// Upper bound.
+    pub hi: Real,
+}
+
+#[inline]
+fn down(x: Real) -> Real {
+    x.next_down()
+}
+
+#[inline]
+fn up(x: Real) -> Real {
+    x.next_up()
+}
+
+impl Interval {
+    /// `[lo, hi]` without checks: for bounds the caller has already validated.
+    #[inline]
+    pub const fn new_unchecked(lo: Real, hi: Real) -> Self {
+        Self { lo, hi }
+    }
+
+    /// `[lo, hi]`, or `None` if a bound is not finite or `lo > hi`.
+    pub fn new(lo: Real, hi: Real) -> Option<Self> {
+        (lo.is_finite() && hi.is_finite() && lo <= hi).then_some(Self { lo, hi })
+    }
+
+    /// The degenerate interval `[x, x]`.
+    #[inline]
+    pub const fn point(x: Real) -> Self {
+        Self { lo: x, hi: x }
+    }
+
+    /// `[c - r, c + r]` rounded outward.
+    #[inline]
+    pub fn centered(c: Real, r: Real) -> Self {
+        Self { lo: down(c - r), hi: up(c + r) }
+    }
+
+    /// Width `hi - lo`, rounded up.
+    #[inline]
+    pub fn width(self) -> Real {
+        up(self.hi - self.lo)
+    }
+
+    /// Midpoint (rounded to nearest; always inside the interval).
+    #[inline]
+    pub fn mid(self) -> Real {
+        let m = 0.5 * self.lo + 0.5 * self.hi;
+        m.clamp(self.lo, self.hi)
+    }
+
+    /// Whether `x` lies in the interval.
+    #[inline]
+    pub fn contains(self, x: Real) -> bool {
+        self.lo <= x && x <= self.hi
+    }
+
+    /// Whether `other` is a subset of `self`.
+    #[inline]
+    pub fn contains_interval(self, other: Self) -> bool {
+        self.lo <= other.lo && other.hi <= self.hi
+    }
+
+    /// Smallest interval containing both.
+    #[inline]
+    pub fn hull(self, other: Self) -> Self {
+        Self { lo: self.lo.min(other.lo), hi: self.hi.max(other.hi) }
+    }
+
+    /// Intersection, `None` when empty.
+    #[inline]
+    pub fn intersect(self, other: Self) -> Option<Self> {
+        let lo = self.lo.max(other.lo);
+        let hi = self.hi.min(other.hi);
+        (lo <= hi).then_some(Self { lo, hi })
+    }
+
+    /// The two halves `[lo, mid]` and `[mid, hi]`.
+    #[inline]
+    pub fn bisect(self) -> (Self, Self) {
+        let m = self.mid();
+        (Self { lo: self.lo, hi: m }, Self { lo: m, hi: self.hi })
+    }
+
+    /// Smallest absolute value (mignitude).
+    #[inline]
+    pub fn mig(self) -> Real {
+        if self.lo > 0.0 {
+            self.lo
+        } else if self.hi < 0.0 {
+            -self.hi
+        } else {
+            0.0
+        }
+    }
+
+    /// Largest absolute value (magnitude).
+    #[inline]
+    pub fn mag(self) -> Real {
+        self.lo.abs().max(self.hi.abs())
+    }
+
+    /// `{x² : x in self}`.
+    #[inline]
+    pub fn sqr(self) -> Self {
+        // Squaring is monotone on each side of 0: the range is [mig², mag²].
+        let m = self.mig();
+        let mm = self.mag();
+        Self { lo: down(m * m).max(0.0), hi: up(mm * mm) }
+    }
+
+    /// `{√x : x in self, x >= 0}`; negative parts are clipped to 0.
+    #[inline]
+    pub fn sqrt(self) -> Self {
+        Self { lo: down(sqrt(self.lo.max(0.0))).max(0.0), hi: up(sqrt(self.hi.max(0.0))) }
+    }
+
+    /// `{x / y}` for a divisor interval that excludes 0, `None` otherwise.
+    pub fn checked_div(self, rhs: Self) -> Option<Self> {
+        if rhs.contains(0.0) {
+            return None;
+        }
+        // Division by an interval of one sign is monotone in each operand: the range is
+        // spanned by the four corner quotients.
+        let q = [self.lo / rhs.lo, self.lo / rhs.hi, self.hi / rhs.lo, self.hi / rhs.hi];
+        Some(Self { lo: down(min4(q)), hi: up(max4(q)) })
+    }
+
+    /// Multiply by a non-negative scalar known exactly.
+    #[inline]
+    pub fn scale(self, k: Real) -> Self {
+        debug_assert!(k >= 0.0);
+        Self { lo: down(self.lo * k), hi: up(self.hi * k) }
+    }
+}
+
+#[inline]
+fn min4(q: [Real; 4]) -> Real {
+    q[0].min(q[1]).min(q[2].min(q[3]))
+}
+
+#[inline]
+fn max4(q: [Real; 4]) -> Real {
+    q[0].max(q[1]).max(q[2].max(q[3]))
+}
+
+impl Add for Interval {
+    type Output = Self;
+    #[inline]
+    fn add(self, rhs: Self) -> Self {
+        Self { lo: down(self.lo + rhs.lo), hi: up(self.hi + rhs.hi) }
+    }
+}
+
+impl Sub for Interval {
+    type Output = Self;
+    #[inline]
+    fn sub(self, rhs: Self) -> Self {
+        Self { lo: down(self.lo - rhs.hi), hi: up(self.hi - rhs.lo) }
+    }
+}
+
+impl Neg for Interval {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self { lo: -self.hi, hi: -self.lo }
+    }
+}
+
+impl Mul for Interval {
+    type Output = Self;
+    #[inline]
+    fn mul(self, rhs: Self) -> Self {
+        // Bilinear in (x, y): extremes are at the corners.
+        let q = [self.lo * rhs.lo, self.lo * rhs.hi, self.hi * rhs.lo, self.hi * rhs.hi];
+        Self { lo: down(min4(q)), hi: up(max4(q)) }
+    }
+}

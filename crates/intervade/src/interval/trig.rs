@@ -1,0 +1,54 @@
+//! Interval sine and cosine with quadrant handling.
+//!
+//! `libm`'s `sin`/`cos` are within one ulp of the exact value; two steps outward therefore
+//! enclose it. Extremes inside the interval are found from the critical points
+//! `π/2 + kπ`; when float error makes a critical point's membership uncertain it is
+//! counted in, which only widens the result (still an enclosure).
+
+use super::Interval;
+use crate::real::{cos, floor, sin, Real, FRAC_PI_2, PI, TAU};
+
+#[inline]
+fn down2(x: Real) -> Real {
+    x.next_down().next_down().max(-1.0)
+}
+
+#[inline]
+fn up2(x: Real) -> Real {
+    x.next_up().next_up().min(1.0)
+}
+
+/// Whether some `c + 2kπ` may lie in `[lo, hi]` (conservative: true when in doubt).
+fn may_contain_periodic(lo: Real, hi: Real, c: Real) -> bool {
+    // The first k with c + 2kπ >= lo, computed with a relative slack of 1e-12.
+    let slack = 1e-12 * (1.0 + lo.abs().max(hi.abs()));
+    let k = floor((lo - slack - c) / TAU) + 1.0;
+    let candidate = c + k * TAU;
+    candidate <= hi + slack || (c + (k - 1.0) * TAU) >= lo - slack
+}
+
+impl Interval {
+    /// `{sin x : x in self}`.
+    pub fn sin(self) -> Interval {
+        // sin = cos(x - π/2); reuse the cosine's critical points.
+        let (a, b) = (sin(self.lo), sin(self.hi));
+        self.trig_range(a, b, FRAC_PI_2, -FRAC_PI_2)
+    }
+
+    /// `{cos x : x in self}`.
+    pub fn cos(self) -> Interval {
+        let (a, b) = (cos(self.lo), cos(self.hi));
+        self.trig_range(a, b, 0.0, PI)
+    }
+
+    /// Range of a 2π-periodic function with value `a` at `lo`, `b` at `hi`, maxima 1 at
+    /// `max_at + 2kπ` and minima -1 at `min_at + 2kπ`, monotone in between.
+    fn trig_range(self, a: Real, b: Real, max_at: Real, min_at: Real) -> Interval {
+        if self.width() >= TAU {
+            return Interval::new_unchecked(-1.0, 1.0);
+        }
+        let hi = if may_contain_periodic(self.lo, self.hi, max_at) { 1.0 } else { up2(a.max(b)) };
+        let lo = if may_contain_periodic(self.lo, self.hi, min_at) { -1.0 } else { down2(a.min(b)) };
+        Interval::new_unchecked(lo, hi)
+    }
+}

@@ -1,0 +1,16 @@
+//! The model: agents, limits, commands, command boxes and sectors (DESIGN §2).
+
+mod command;
+mod command_box;
+mod limits;
+mod sector;
+mod state;
+mod vec3;
+
+pub use command::Command;
+pub(crate) use command_box::validate_interval;
+pub use command_box::{CommandBox, DIMS};
+pub use limits::Limits;
+pub use sector::Sector;
+pub use state::{Agent, AgentState};
+pub use vec3::Vec3;

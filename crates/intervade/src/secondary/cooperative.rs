@@ -1,0 +1,49 @@
+//! Cooperative secondaries: they run intervade too and may share their chosen command.
+//!
+//! Protocol (DESIGN §4, `docs/guarantee.md`): within a step, agents decide in rounds of
+//! local priority; a neighbour that has already decided this step shares its command and
+//! is predictable over `[0, dt]`, then random from the state that command leads to. A
+//! neighbour that has not decided yet is treated as random. Both cases are sound: the
+//! protocol only sharpens what a later decider knows.
+
+use super::random::{step_count, Reach};
+use super::RandomMover;
+use crate::error::Error;
+use crate::interval::Interval;
+use crate::model::{Command, CommandBox};
+use crate::real::Real;
+
+/// A cooperative neighbour: a random mover that may have shared this step's command.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Cooperative {
+    /// Its sensed state, limits and step.
+    pub mover: RandomMover,
+    /// The command it chose for this step, if it has decided already.
+    pub shared: Option<Command>,
+}
+
+impl Cooperative {
+    /// Checks the mover and the shared command.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.mover.validate()?;
+        if let Some(c) = self.shared {
+            Command::checked(c.speed, c.yaw, c.pitch).map_err(|e| Error::new("cooperative.shared", e.reason))?;
+        }
+        Ok(())
+    }
+
+    /// Reachable sets up to `horizon`.
+    pub fn reach(&self, horizon: Real) -> Result<Reach, Error> {
+        let Some(c) = self.shared else { return self.mover.reach(horizon) };
+        let steps = step_count(horizon, self.mover.dt)?;
+        let shared_velocity = CommandBox::point(c).velocity_enclosure();
+        // From step 1 on it is random again, from the speed and heading it committed to.
+        let mut after = self.mover;
+        after.state.speed = Interval::point(c.speed);
+        after.state.yaw = Interval::point(c.yaw);
+        after.state.pitch = Interval::point(c.pitch);
+        let velocity = |k: usize| if k == 0 { shared_velocity } else { after.velocity_box(k - 1) };
+        Ok(Reach::build(self.mover.state.position, self.mover.dt, steps, velocity))
+    }
+}

@@ -1,0 +1,16 @@
+//! Secondary agents of every type the report names (DESIGN §4).
+
+mod affine;
+mod cooperative;
+mod obstacle;
+mod predictable;
+mod random;
+#[allow(clippy::module_inception)]
+mod secondary;
+
+pub use affine::Affine;
+pub use cooperative::Cooperative;
+pub use obstacle::Obstacle;
+pub use predictable::{ConstantVelocity, Waypoint, Waypoints};
+pub use random::{RandomMover, Reach, SensedState, MAX_STEPS};
+pub use secondary::{Motion, Prepared, Secondary};

@@ -1,0 +1,146 @@
+//! A secondary agent: how it may move, and its radius.
+
+use super::{Affine, ConstantVelocity, Cooperative, Obstacle, RandomMover, Reach, SensedState, Waypoints};
+use crate::error::{non_negative, Error};
+use crate::interval::{IBox3, Interval};
+use crate::model::{AgentState, Limits, Vec3};
+use crate::real::Real;
+
+/// How a secondary may move (DESIGN §4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Motion<'a> {
+    /// Does not move.
+    Static(Obstacle),
+    /// Known constant velocity, up to sensing bounds.
+    ConstantVelocity(ConstantVelocity),
+    /// Known timed waypoints, up to a tolerance.
+    Waypoints(Waypoints<'a>),
+    /// Anything its limits allow.
+    Random(RandomMover),
+    /// Runs intervade too; may have shared this step's command.
+    Cooperative(Cooperative),
+}
+
+/// Another agent or obstacle that the primary must avoid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Secondary<'a> {
+    /// How it may move.
+    pub motion: Motion<'a>,
+    /// Its radius `rho'` (m), added to the primary's.
+    pub radius: Real,
+}
+
+/// A secondary made ready for one decision: reachable sets computed once, reused by every
+/// test of every command box.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prepared<'a> {
+    motion: PreparedMotion<'a>,
+    /// The secondary's radius.
+    pub radius: Real,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum PreparedMotion<'a> {
+    Fixed(Affine),
+    ConstantVelocity(ConstantVelocity),
+    Waypoints(Waypoints<'a>),
+    Reach(Reach),
+}
+
+impl<'a> Secondary<'a> {
+    /// A static sphere (a point with radius).
+    pub fn sphere(center: Vec3, radius: Real) -> Result<Self, Error> {
+        Self::new(Motion::Static(Obstacle::Point(center)), radius)
+    }
+
+    /// A static axis-aligned box.
+    pub fn aabb(min: Vec3, max: Vec3) -> Result<Self, Error> {
+        Self::new(Motion::Static(Obstacle::Aabb { min, max }), 0.0)
+    }
+
+    /// A mover at `position` with constant `velocity`, both known exactly.
+    pub fn constant_velocity(position: Vec3, velocity: Vec3, radius: Real) -> Result<Self, Error> {
+        let cv = ConstantVelocity { position: IBox3::point(position), velocity: IBox3::point(velocity) };
+        Self::new(Motion::ConstantVelocity(cv), radius)
+    }
+
+    /// A random mover whose state is known exactly.
+    pub fn random(state: AgentState, limits: Limits, dt: Real, radius: Real) -> Result<Self, Error> {
+        Self::new(Motion::Random(RandomMover { state: SensedState::exact(&state), limits, dt }), radius)
+    }
+
+    /// A validated secondary.
+    pub fn new(motion: Motion<'a>, radius: Real) -> Result<Self, Error> {
+        non_negative("secondary.radius", radius)?;
+        match &motion {
+            Motion::Static(o) => o.validate()?,
+            Motion::ConstantVelocity(cv) => cv.validate()?,
+            Motion::Waypoints(w) => {
+                Waypoints::new(w.points, w.tolerance)?;
+            }
+            Motion::Random(r) => r.validate()?,
+            Motion::Cooperative(c) => c.validate()?,
+        }
+        Ok(Self { motion, radius })
+    }
+
+    /// Precomputes what every test over `[0, horizon]` needs.
+    pub fn prepare(&self, horizon: Real) -> Result<Prepared<'a>, Error> {
+        let motion = match self.motion {
+            Motion::Static(o) => PreparedMotion::Fixed(o.enclose()),
+            Motion::ConstantVelocity(cv) => PreparedMotion::ConstantVelocity(cv),
+            Motion::Waypoints(w) => PreparedMotion::Waypoints(w),
+            Motion::Random(r) => PreparedMotion::Reach(r.reach(horizon)?),
+            Motion::Cooperative(c) => PreparedMotion::Reach(c.reach(horizon)?),
+        };
+        Ok(Prepared { motion, radius: self.radius })
+    }
+}
+
+impl Prepared<'_> {
+    /// Positions over the slice `[t0, t1]`.
+    #[inline]
+    pub fn enclose(&self, t0: Real, t1: Real) -> Affine {
+        match &self.motion {
+            PreparedMotion::Fixed(a) => *a,
+            PreparedMotion::ConstantVelocity(cv) => cv.enclose(t0),
+            PreparedMotion::Waypoints(w) => w.enclose(t0, t1),
+            PreparedMotion::Reach(r) => r.enclose(t0, t1),
+        }
+    }
+
+    /// Box of every position over `[0, horizon]`: the secondary's space-time bound.
+    pub fn bounds(&self, horizon: Real) -> IBox3 {
+        let a = self.enclose(0.0, horizon);
+        a.hull_over(horizon)
+    }
+}
+
+impl SensedState {
+    /// The state known exactly (degenerate intervals).
+    pub fn exact(s: &AgentState) -> Self {
+        Self {
+            position: IBox3::point(s.position),
+            speed: Interval::point(s.speed),
+            yaw: Interval::point(s.yaw),
+            pitch: Interval::point(s.pitch),
+        }
+    }
+}
+
+impl ConstantVelocity {
+    /// Checks that both boxes are finite and non-empty.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (f, i) in [
+            ("constant_velocity.position.x", self.position.x),
+            ("constant_velocity.position.y", self.position.y),
+            ("constant_velocity.position.z", self.position.z),
+            ("constant_velocity.velocity.x", self.velocity.x),
+            ("constant_velocity.velocity.y", self.velocity.y),
+            ("constant_velocity.velocity.z", self.velocity.z),
+        ] {
+            crate::model::validate_interval(f, i)?;
+        }
+        Ok(())
+    }
+}
