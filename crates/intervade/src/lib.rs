@@ -5,6 +5,8 @@
 #[cfg(feature = "std")]
 extern crate std;
 
+pub mod collision;
+pub mod decide;
 pub mod error;
 pub mod inclusion;
 pub mod interval;
@@ -12,6 +14,7 @@ pub mod model;
 pub mod real;
 pub mod secondary;
 
+pub use decide::{decide, decide_with, Config, Decision, Fallback, Method, Strategy, Workspace};
 pub use error::Error;
 pub use interval::{IBox3, Inclusion, Interval};
 pub use model::{Agent, AgentState, Command, CommandBox, Limits, Sector, Vec3};

@@ -92,7 +92,13 @@ pub fn test_motion_secondary(
 
 /// Lower bound of the distance `|X(t)|` over `[0, horizon]` minus `reach` (negative when a
 /// collision cannot be excluded), from `slices` uniform slices.
-pub fn clearance_motion_secondary(primary: &PrimaryMotion, secondary: &Prepared, reach: Real, horizon: Real, slices: usize) -> Real {
+pub fn clearance_motion_secondary(
+    primary: &PrimaryMotion,
+    secondary: &Prepared,
+    reach: Real,
+    horizon: Real,
+    slices: usize,
+) -> Real {
     let n = slices.max(1);
     let mut best = Real::INFINITY;
     for i in 0..n {

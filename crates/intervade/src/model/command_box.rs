@@ -57,9 +57,13 @@ impl CommandBox {
             .ok_or(Error::new("state.speed", "is farther from [speed_min, speed_max] than one step of accel_max"))?;
         let turn = (limits.yaw_rate_max * dt).min(PI);
         let yaw = Interval::new_unchecked(state.yaw - turn, state.yaw + turn);
-        let pitch = Interval::new_unchecked(state.pitch - limits.pitch_rate_max * dt, state.pitch + limits.pitch_rate_max * dt)
-            .intersect(Interval::new_unchecked(-limits.pitch_max, limits.pitch_max))
-            .ok_or(Error::new("state.pitch", "is farther from [-pitch_max, pitch_max] than one step of pitch_rate_max"))?;
+        let pitch =
+            Interval::new_unchecked(state.pitch - limits.pitch_rate_max * dt, state.pitch + limits.pitch_rate_max * dt)
+                .intersect(Interval::new_unchecked(-limits.pitch_max, limits.pitch_max))
+                .ok_or(Error::new(
+                    "state.pitch",
+                    "is farther from [-pitch_max, pitch_max] than one step of pitch_rate_max",
+                ))?;
         Ok(Self { speed, yaw, pitch })
     }
 
@@ -134,4 +138,3 @@ pub(crate) fn validate_interval(field: &'static str, i: Interval) -> Result<(), 
     }
     Ok(())
 }
-

@@ -1,5 +1,6 @@
 //! The model: agents, limits, commands, command boxes and sectors (DESIGN §2).
 
+mod closest_approach;
 mod command;
 mod command_box;
 mod limits;
@@ -7,6 +8,7 @@ mod sector;
 mod state;
 mod vec3;
 
+pub use closest_approach::min_distance_linear;
 pub use command::Command;
 pub(crate) use command_box::validate_interval;
 pub use command_box::{CommandBox, DIMS};

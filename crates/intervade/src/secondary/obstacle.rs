@@ -24,7 +24,9 @@ impl Obstacle {
     /// Checks finiteness and `min <= max`.
     pub fn validate(&self) -> Result<(), Error> {
         match self {
-            Obstacle::Point(p) if !p.is_finite() => Err(Error::new("obstacle.position", "must be finite (not NaN or infinite)")),
+            Obstacle::Point(p) if !p.is_finite() => {
+                Err(Error::new("obstacle.position", "must be finite (not NaN or infinite)"))
+            }
             Obstacle::Aabb { min, max } => {
                 if !min.is_finite() || !max.is_finite() {
                     return Err(Error::new("obstacle.aabb", "corners must be finite (not NaN or infinite)"));

@@ -1,0 +1,9 @@
+//! Collision sets and free sets: `seed`, `bisect` and `paving` (DESIGN §5).
+
+mod bisect;
+mod paving;
+mod seed;
+
+pub use bisect::bisect_collision_box;
+pub use paving::{pave, PavingCounts};
+pub use seed::seed_collision_box;

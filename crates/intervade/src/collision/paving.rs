@@ -1,0 +1,92 @@
+//! SIVIA paving of the admissible box (Jaulin & Walter; DESIGN §5, `paving`).
+//!
+//! Boxes are tested against every secondary at once: proved free boxes are kept (their
+//! union is the inner approximation of the free set), boxes where a collision is certain
+//! are dropped, undecided boxes are bisected along their widest dimension (widths scaled
+//! by `U`'s) until they are narrower than `eps` times `U` or the box budget is spent.
+
+use crate::interval::Inclusion;
+use crate::model::{CommandBox, DIMS};
+use crate::real::Real;
+
+/// Counts of a paving.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct PavingCounts {
+    /// Proved-free boxes written to the output.
+    pub free: usize,
+    /// Proved-free boxes that did not fit in the output (lost, never unsound).
+    pub free_dropped: usize,
+    /// Boxes where every command collides.
+    pub colliding: usize,
+    /// Boxes left undecided at `eps` or when the budget ran out.
+    pub undecided: usize,
+    /// Boxes tested.
+    pub tested: usize,
+}
+
+/// Paves `u` with `stack` as working memory; writes proved-free boxes into `free`.
+///
+/// `eps` is relative to `u`'s widths; at most `max_boxes` boxes are tested.
+pub fn pave(
+    u: &CommandBox,
+    eps: Real,
+    max_boxes: usize,
+    stack: &mut [CommandBox],
+    free: &mut [CommandBox],
+    mut test: impl FnMut(&CommandBox) -> Inclusion,
+) -> PavingCounts {
+    let mut counts = PavingCounts::default();
+    if stack.is_empty() {
+        return counts;
+    }
+    let scale = [u.speed.width(), u.yaw.width(), u.pitch.width()];
+    stack[0] = *u;
+    let mut len = 1;
+    while len > 0 {
+        len -= 1;
+        let b = stack[len];
+        if counts.tested == max_boxes {
+            counts.undecided += len + 1;
+            break;
+        }
+        counts.tested += 1;
+        match test(&b) {
+            Inclusion::Free => {
+                if counts.free < free.len() {
+                    free[counts.free] = b;
+                    counts.free += 1;
+                } else {
+                    counts.free_dropped += 1;
+                }
+            }
+            Inclusion::Colliding => counts.colliding += 1,
+            Inclusion::Undecided => match widest(&b, &scale, eps) {
+                Some(dim) if len + 2 <= stack.len() => {
+                    let (lo, hi) = b.bisect(dim);
+                    stack[len] = hi;
+                    stack[len + 1] = lo;
+                    len += 2;
+                }
+                _ => counts.undecided += 1,
+            },
+        }
+    }
+    counts
+}
+
+/// Dimension of largest relative width, if that width is still above `eps`.
+fn widest(b: &CommandBox, scale: &[Real; DIMS], eps: Real) -> Option<usize> {
+    let mut best = None;
+    let mut best_w = eps;
+    for (dim, &s) in scale.iter().enumerate() {
+        if s > 0.0 {
+            let w = b.get(dim).width() / s;
+            if w > best_w {
+                best_w = w;
+                best = Some(dim);
+            }
+        }
+    }
+    best
+}

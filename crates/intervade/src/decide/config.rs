@@ -1,0 +1,129 @@
+//! Settings of one decision: step, horizon, margin, method, strategy and fallback.
+
+use crate::error::{non_negative, positive, Error};
+use crate::inclusion::{TimeBisection, MAX_SLICES};
+use crate::model::DIMS;
+use crate::real::Real;
+
+/// How the collision sets are computed (DESIGN §5).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case", tag = "kind"))]
+pub enum Method {
+    /// Algorithm 1 of the report as written (not sound: see `docs/seed-algorithm.md`).
+    Seed {
+        /// `N_r`, `N_theta`, `N_gamma`.
+        steps: [usize; DIMS],
+    },
+    /// Sound per-dimension bisection.
+    Bisect {
+        /// Bisections from each side, per dimension.
+        steps: [usize; DIMS],
+    },
+    /// SIVIA paving of `U`.
+    Paving {
+        /// Smallest box width, relative to `U`'s.
+        eps: Real,
+        /// Most boxes tested.
+        max_boxes: usize,
+    },
+}
+
+/// Which proved-free command to pick (DESIGN §5, the report's objective 2).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Strategy {
+    /// Closest velocity to the preferred one (default).
+    GoalDirected,
+    /// Greatest speed, then closest to the preferred velocity.
+    Fastest,
+    /// Closest velocity to the current one.
+    LeastChange,
+    /// Greatest proved clearance from every secondary.
+    MostClearance,
+}
+
+/// What to do when no command is proved free (always reported in the decision).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Fallback {
+    /// The candidate with the greatest clearance lower bound.
+    MaxClearance,
+    /// Least admissible speed on the current heading.
+    Brake,
+}
+
+/// Settings of a decision.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, default))]
+pub struct Config {
+    /// Step `dt` (s): how long a command is held before the next decision.
+    pub dt: Real,
+    /// Look-ahead `H >= dt` (s) over which a command must be proved free.
+    pub horizon: Real,
+    /// Extra distance (m) added to the sum of radii.
+    pub margin: Real,
+    /// Collision-set method.
+    pub method: Method,
+    /// Choice among proved-free commands.
+    pub strategy: Strategy,
+    /// Choice when none is proved free.
+    pub fallback: Fallback,
+    /// Time-bisection budget of each inclusion test.
+    pub time: TimeBisection,
+    /// Candidates per dimension of the grid over `U` (seed and bisect).
+    pub grid: usize,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Self {
+            dt: 0.125,
+            horizon: 0.125,
+            margin: 0.0,
+            method: Method::Bisect { steps: [10, 10, 10] },
+            strategy: Strategy::GoalDirected,
+            fallback: Fallback::MaxClearance,
+            time: TimeBisection::default(),
+            grid: 5,
+        }
+    }
+}
+
+/// Most bisection steps per dimension (the work bound of a decision depends on it).
+pub const MAX_STEPS_PER_DIM: usize = 64;
+
+impl Config {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), Error> {
+        positive("config.dt", self.dt)?;
+        positive("config.horizon", self.horizon)?;
+        if self.horizon < self.dt {
+            return Err(Error::new("config.horizon", "must be at least config.dt"));
+        }
+        non_negative("config.margin", self.margin)?;
+        match self.method {
+            Method::Seed { steps } | Method::Bisect { steps } => {
+                if steps.iter().any(|&n| n > MAX_STEPS_PER_DIM) {
+                    return Err(Error::new("config.method.steps", "must be at most 64 per dimension"));
+                }
+            }
+            Method::Paving { eps, max_boxes } => {
+                positive("config.method.eps", eps)?;
+                if max_boxes == 0 {
+                    return Err(Error::new("config.method.max_boxes", "must be at least 1"));
+                }
+            }
+        }
+        if self.time.max_slices == 0 || self.time.max_slices > MAX_SLICES {
+            return Err(Error::new("config.time.max_slices", "must be within 1..=64"));
+        }
+        if self.grid == 0 || self.grid > 16 {
+            return Err(Error::new("config.grid", "must be within 1..=16"));
+        }
+        Ok(())
+    }
+}

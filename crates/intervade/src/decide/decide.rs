@@ -1,0 +1,148 @@
+//! The façade: one primary, its secondaries, a configuration → one command (DESIGN §5).
+
+use super::candidates::{for_each_box_candidate, for_each_paving_candidate, free_of_boxes};
+use super::problem::Problem;
+use super::strategy_cost::{builtin_cost, CostContext};
+use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
+use crate::collision::{bisect_collision_box, pave, seed_collision_box};
+use crate::error::{finite, Error};
+use crate::interval::Inclusion;
+use crate::model::{Agent, Command, CommandBox};
+use crate::real::Real;
+use crate::secondary::Secondary;
+
+/// Chooses the next command of `agent` by `config.strategy`.
+///
+/// `preferred` is the command the agent would take with nobody around (e.g.
+/// [`Command::toward`] its goal). The buffers must hold at least one slot per secondary.
+pub fn decide<'s>(
+    agent: &Agent,
+    preferred: &Command,
+    secondaries: &[Secondary<'s>],
+    config: &Config,
+    buffers: Buffers<'_, 's>,
+) -> Result<Decision, Error> {
+    decide_with(agent, preferred, secondaries, config, buffers, None)
+}
+
+/// As [`decide`], with a user-supplied cost (lower is better) replacing `config.strategy`.
+pub fn decide_with<'s>(
+    agent: &Agent,
+    preferred: &Command,
+    secondaries: &[Secondary<'s>],
+    config: &Config,
+    buffers: Buffers<'_, 's>,
+    cost: Option<&dyn Fn(&Command) -> Real>,
+) -> Result<Decision, Error> {
+    config.validate()?;
+    agent.validate()?;
+    finite("preferred.speed", preferred.speed)?;
+    finite("preferred.yaw", preferred.yaw)?;
+    finite("preferred.pitch", preferred.pitch)?;
+    let n = secondaries.len();
+    if n > buffers.prepared.len() || n > buffers.results.len() {
+        return Err(Error::new("secondaries", "more secondaries than the buffers' capacity"));
+    }
+    for (slot, s) in buffers.prepared.iter_mut().zip(secondaries) {
+        *slot = Some(s.prepare(config.horizon)?);
+    }
+    let u = agent.admissible(config.dt)?;
+    let mut problem = Problem::new(agent, config, &buffers.prepared[..n]);
+    let results = &mut buffers.results[..n];
+    let target = u.clamp(preferred);
+    let current = u.clamp(&Command::new(agent.state.speed, agent.state.yaw, agent.state.pitch));
+    let ctx = CostContext { preferred: preferred.velocity(), current: current.velocity() };
+    let score = |p: &Problem, c: &Command| match cost {
+        Some(f) => f(c),
+        None => builtin_cost(config.strategy, &ctx, c, || p.clearance(c)),
+    };
+    let mut decision = Decision {
+        command: target,
+        proved_free: false,
+        fallback: None,
+        admissible: u,
+        tests: 0,
+        free_boxes: 0,
+        paving: None,
+        preferred_free: false,
+    };
+
+    // Fast path: the preferred command itself is proved free.
+    if cost.is_none() && config.strategy == super::Strategy::GoalDirected {
+        for r in results.iter_mut() {
+            *r = SecondaryResult::default();
+        }
+        if problem.test_all(&CommandBox::point(target), |_| true).is_free() {
+            decision.proved_free = true;
+            decision.preferred_free = true;
+            decision.tests = problem.tests;
+            return Ok(decision);
+        }
+    }
+
+    let mut best: Option<(Real, Command)> = None;
+    let mut consider = |p: &Problem, c: Command| {
+        let s = score(p, &c);
+        if best.is_none_or(|(b, _)| s < b) {
+            best = Some((s, c));
+        }
+    };
+    match config.method {
+        Method::Seed { steps } | Method::Bisect { steps } => {
+            let seed = matches!(config.method, Method::Seed { .. });
+            for (j, r) in results.iter_mut().enumerate() {
+                let mut first = None;
+                let mut test = |b: &CommandBox| {
+                    let t = problem.test_one(b, j);
+                    first.get_or_insert(t);
+                    t
+                };
+                let collision_box = if seed {
+                    seed_collision_box(&u, steps, &mut test)
+                } else {
+                    bisect_collision_box(&u, steps, &mut test)
+                };
+                *r = SecondaryResult { test: first.unwrap_or(Inclusion::Free), collision_box };
+            }
+            for_each_box_candidate(&u, &target, &current, results, config.grid, |c| {
+                if free_of_boxes(results, &c) {
+                    consider(&problem, c);
+                }
+            });
+        }
+        Method::Paving { eps, max_boxes } => {
+            for (j, r) in results.iter_mut().enumerate() {
+                *r = SecondaryResult { test: problem.test_one(&u, j), collision_box: None };
+            }
+            let active = |j: usize| !results[j].test.is_free();
+            let counts = pave(&u, eps, max_boxes, buffers.stack, buffers.free, |b| problem.test_all(b, active));
+            decision.free_boxes = counts.free;
+            decision.paving = Some(counts);
+            for_each_paving_candidate(&buffers.free[..counts.free], &target, |c| consider(&problem, c));
+        }
+    }
+    decision.tests = problem.tests;
+    if let Some((_, c)) = best {
+        decision.command = c;
+        decision.proved_free = true;
+        return Ok(decision);
+    }
+    decision.fallback = Some(config.fallback);
+    decision.command = match config.fallback {
+        Fallback::Brake => Command::new(u.speed.lo, current.yaw, current.pitch),
+        Fallback::MaxClearance => most_clear(&problem, &u, &target, &current, config.grid),
+    };
+    Ok(decision)
+}
+
+/// The candidate of greatest clearance lower bound (the fallback).
+fn most_clear(problem: &Problem, u: &CommandBox, target: &Command, current: &Command, grid: usize) -> Command {
+    let mut best = (Real::NEG_INFINITY, Command::new(u.speed.lo, current.yaw, current.pitch));
+    for_each_box_candidate(u, target, current, &[], grid, |c| {
+        let clearance = problem.clearance(&c);
+        if clearance > best.0 {
+            best = (clearance, c);
+        }
+    });
+    best.1
+}

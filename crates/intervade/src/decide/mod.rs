@@ -1,0 +1,16 @@
+//! The decision: free set, strategy, fallback (DESIGN §5).
+
+mod candidates;
+mod config;
+#[allow(clippy::module_inception)]
+mod decide;
+mod decision;
+mod problem;
+mod strategy_cost;
+mod workspace;
+
+pub use crate::collision::PavingCounts;
+pub use config::{Config, Fallback, Method, Strategy, MAX_STEPS_PER_DIM};
+pub use decide::{decide, decide_with};
+pub use decision::{Decision, SecondaryResult};
+pub use workspace::{Buffers, Workspace};

@@ -1,0 +1,83 @@
+//! One decision's problem: the primary, its prepared secondaries, and the tests on them.
+
+use super::Config;
+use crate::inclusion::{clearance_motion_secondary, test_motion_secondary, PrimaryMotion, TimeBisection};
+use crate::interval::Inclusion;
+use crate::model::{Agent, Command, CommandBox, Vec3};
+use crate::real::Real;
+use crate::secondary::Prepared;
+
+/// Slices used to bound the clearance of one candidate command.
+const CLEARANCE_SLICES: usize = 8;
+
+/// The primary against its prepared secondaries, counting the tests it runs.
+pub(crate) struct Problem<'a, 's> {
+    position: Vec3,
+    radius: Real,
+    margin: Real,
+    horizon: Real,
+    time: TimeBisection,
+    pub(crate) secondaries: &'a [Option<Prepared<'s>>],
+    pub(crate) tests: usize,
+}
+
+impl<'a, 's> Problem<'a, 's> {
+    pub(crate) fn new(agent: &Agent, config: &Config, secondaries: &'a [Option<Prepared<'s>>]) -> Self {
+        Self {
+            position: agent.state.position,
+            radius: agent.radius,
+            margin: config.margin,
+            horizon: config.horizon,
+            time: config.time,
+            secondaries,
+            tests: 0,
+        }
+    }
+
+    fn reach(&self, s: &Prepared) -> Real {
+        // Sum of radii plus margin, rounded up so the reach is never underestimated.
+        ((self.radius + s.radius).next_up() + self.margin).next_up()
+    }
+
+    fn motion(&self, b: &CommandBox) -> PrimaryMotion {
+        PrimaryMotion { position: self.position, velocity: b.velocity_enclosure() }
+    }
+
+    /// The inclusion test of box `b` against secondary `j`.
+    pub(crate) fn test_one(&mut self, b: &CommandBox, j: usize) -> Inclusion {
+        let motion = self.motion(b);
+        self.test_motion(&motion, j)
+    }
+
+    fn test_motion(&mut self, motion: &PrimaryMotion, j: usize) -> Inclusion {
+        let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
+        self.tests += 1;
+        test_motion_secondary(motion, s, self.reach(s), self.horizon, self.time)
+    }
+
+    /// The conjunction over the secondaries `j` with `active(j)`, stopping at the first `0`.
+    pub(crate) fn test_all(&mut self, b: &CommandBox, active: impl Fn(usize) -> bool) -> Inclusion {
+        let motion = self.motion(b);
+        let mut all = Inclusion::Free;
+        for j in 0..self.secondaries.len() {
+            if active(j) {
+                all = all.and(self.test_motion(&motion, j));
+                if all == Inclusion::Colliding {
+                    break;
+                }
+            }
+        }
+        all
+    }
+
+    /// Lower bound of the smallest clearance of command `c` over all secondaries (m).
+    pub(crate) fn clearance(&self, c: &Command) -> Real {
+        let motion = self.motion(&CommandBox::point(*c));
+        let horizon = self.horizon;
+        self.secondaries
+            .iter()
+            .flatten()
+            .map(|s| clearance_motion_secondary(&motion, s, self.reach(s), horizon, CLEARANCE_SLICES))
+            .fold(Real::INFINITY, Real::min)
+    }
+}

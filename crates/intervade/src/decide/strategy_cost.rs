@@ -1,0 +1,32 @@
+//! The built-in strategies as costs over candidate commands (lower is better).
+
+use super::Strategy;
+use crate::model::{Command, Vec3};
+use crate::real::Real;
+
+/// What the built-in costs compare against.
+pub(crate) struct CostContext {
+    pub(crate) preferred: Vec3,
+    pub(crate) current: Vec3,
+}
+
+/// Cost of `c` under `strategy`; `clearance` is only called by `MostClearance`.
+pub(crate) fn builtin_cost(
+    strategy: Strategy,
+    ctx: &CostContext,
+    c: &Command,
+    clearance: impl FnOnce() -> Real,
+) -> Real {
+    let v = c.velocity();
+    let to = |w: Vec3| {
+        let d = v - w;
+        d.dot(d)
+    };
+    match strategy {
+        Strategy::GoalDirected => to(ctx.preferred),
+        // Speed first; the goal distance only breaks near-ties.
+        Strategy::Fastest => -c.speed + 1e-9 * to(ctx.preferred),
+        Strategy::LeastChange => to(ctx.current),
+        Strategy::MostClearance => -clearance(),
+    }
+}
