@@ -16,14 +16,16 @@ use intervade::{IBox3, Interval, Vec3};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, RngSeed};
 
-/// Cases per property.
+/// Cases per property (override for a deeper run: `INTERVADE_ORACLE_CASES=2000000`).
 const CASES: u32 = 20_000;
 
-/// Deterministic configuration: fixed seed, no persistence file, no env-dependent seed.
+/// Deterministic configuration: fixed seed, no persistence file; only the case count can be
+/// raised, through `INTERVADE_ORACLE_CASES` (the cases of a run stay a function of it).
 fn config() -> Config {
+    let cases = std::env::var("INTERVADE_ORACLE_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(CASES);
     Config {
-        cases: CASES,
-        rng_algorithm: RngAlgorithm::ChaCha,
+        cases,
+        rng_algorithm: RngAlgorithm::XorShift,
         rng_seed: RngSeed::Fixed(0x1D7E_5ADE),
         failure_persistence: None,
         ..Config::default()
@@ -66,7 +68,7 @@ fn scaled(e_lo: i32, e_hi: i32) -> impl Strategy<Value = f64> {
 }
 
 /// A non-negative finite value of mixed magnitude.
-fn magnitude() -> impl Strategy<Value = f64> {
+fn magnitude() -> BoxedStrategy<f64> {
     prop_oneof![
         1 => (1u64..(1u64 << 52)).prop_map(f64::from_bits), // subnormal
         3 => scaled(-1022, -20),                            // tiny
@@ -88,15 +90,16 @@ fn magnitude() -> impl Strategy<Value = f64> {
             f64::MAX,
         ]),
     ]
+    .boxed()
 }
 
 /// A finite value of mixed magnitude and sign.
-fn mixed() -> impl Strategy<Value = f64> {
-    (magnitude(), any::<bool>()).prop_map(|(m, neg)| if neg { -m } else { m })
+fn mixed() -> BoxedStrategy<f64> {
+    (magnitude(), any::<bool>()).prop_map(|(m, neg)| if neg { -m } else { m }).boxed()
 }
 
 /// A value of moderate magnitude (no overflow when multiplied by a box of moderate values).
-fn moderate() -> impl Strategy<Value = f64> {
+fn moderate() -> BoxedStrategy<f64> {
     prop_oneof![
         2 => Just(0.0),
         4 => -1.0f64..1.0,
@@ -104,6 +107,7 @@ fn moderate() -> impl Strategy<Value = f64> {
         1 => scaled(-1022, -20),
         1 => (-1000i32..=1000).prop_map(f64::from),
     ]
+    .boxed()
 }
 
 /// `x` moved `n` ulps up (stays at `x` if that would leave the finite range).
@@ -124,7 +128,7 @@ fn iv(a: f64, b: f64) -> Interval {
 }
 
 /// Intervals of mixed magnitudes: points, arbitrary, straddling 0, a few ulps wide, narrow.
-fn interval() -> impl Strategy<Value = Interval> {
+fn interval() -> BoxedStrategy<Interval> {
     prop_oneof![
         2 => mixed().prop_map(Interval::point),
         4 => (mixed(), mixed()).prop_map(|(a, b)| iv(a, b)),
@@ -132,10 +136,11 @@ fn interval() -> impl Strategy<Value = Interval> {
         2 => (mixed(), 0u32..4).prop_map(|(a, n)| iv(a, ulps_up(a, n))),
         2 => (mixed(), 0.0f64..1e-3).prop_map(|(a, r)| iv(a, (a + a.abs() * r).min(f64::MAX))),
     ]
+    .boxed()
 }
 
 /// Intervals of one strict sign (valid divisors).
-fn nonzero_interval() -> impl Strategy<Value = Interval> {
+fn nonzero_interval() -> BoxedStrategy<Interval> {
     let pos = prop_oneof![
         (magnitude(), magnitude()).prop_map(|(a, b)| (a.max(f64::from_bits(1)), b.max(5e-324))),
         (magnitude(), 0u32..4).prop_map(|(a, n)| {
@@ -143,11 +148,11 @@ fn nonzero_interval() -> impl Strategy<Value = Interval> {
             (a, ulps_up(a, n))
         }),
     ];
-    (pos, any::<bool>()).prop_map(|((a, b), neg)| if neg { iv(-a, -b) } else { iv(a, b) })
+    (pos, any::<bool>()).prop_map(|((a, b), neg)| if neg { iv(-a, -b) } else { iv(a, b) }).boxed()
 }
 
 /// Angles up to ±1e3, many within a few ulps or 1e-9 of a float multiple of π/2.
-fn angle() -> impl Strategy<Value = f64> {
+fn angle() -> BoxedStrategy<f64> {
     prop_oneof![
         3 => -1e3f64..1e3,
         2 => -10.0f64..10.0,
@@ -160,12 +165,14 @@ fn angle() -> impl Strategy<Value = f64> {
             y
         }),
         2 => (-636i32..=636, -1e-9f64..1e-9).prop_map(|(k, d)| f64::from(k) * FRAC_PI_2 + d),
+        1 => (scaled(20, 40), any::<bool>()).prop_map(|(a, neg)| if neg { -a } else { a }), // 1e6..1e12
         1 => mixed(),
     ]
+    .boxed()
 }
 
 /// Angle intervals: points, ulp-wide, widths up to > 2π, widths near π and 2π.
-fn angle_interval() -> impl Strategy<Value = Interval> {
+fn angle_interval() -> BoxedStrategy<Interval> {
     let width = prop_oneof![
         1 => 0.0f64..1e-9,
         3 => 0.0f64..7.0,
@@ -179,14 +186,15 @@ fn angle_interval() -> impl Strategy<Value = Interval> {
         4 => (angle(), width).prop_map(|(a, w)| iv(a, (a + w).min(f64::MAX))),
         1 => (angle(), angle()).prop_map(|(a, b)| iv(a, b)),
     ]
+    .boxed()
 }
 
-fn ibox() -> impl Strategy<Value = IBox3> {
-    (interval(), interval(), interval()).prop_map(|(x, y, z)| IBox3::new(x, y, z))
+fn ibox() -> BoxedStrategy<IBox3> {
+    (interval(), interval(), interval()).prop_map(|(x, y, z)| IBox3::new(x, y, z)).boxed()
 }
 
-fn direction() -> impl Strategy<Value = Vec3> {
-    (moderate(), moderate(), moderate()).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+fn direction() -> BoxedStrategy<Vec3> {
+    (moderate(), moderate(), moderate()).prop_map(|(x, y, z)| Vec3::new(x, y, z)).boxed()
 }
 
 // ---------------------------------------------------------------------------------------

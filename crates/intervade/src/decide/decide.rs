@@ -67,12 +67,17 @@ pub fn decide_with<'s>(
         preferred_free: false,
     };
 
-    // Fast path: the preferred command itself is proved free.
+    // Fast path: the preferred command itself is proved free. No free set is computed, so
+    // each result says so: its box is all of U and its test is the preferred command's.
     if cost.is_none() && config.strategy == super::Strategy::GoalDirected {
-        for r in results.iter_mut() {
-            *r = SecondaryResult::default();
+        let point = CommandBox::point(target);
+        let mut all_free = true;
+        for (j, r) in results.iter_mut().enumerate() {
+            let test = if all_free { problem.test_one(&point, j) } else { Inclusion::Undecided };
+            all_free &= test.is_free();
+            *r = SecondaryResult { test, collision_box: Some(u) };
         }
-        if problem.test_all(&CommandBox::point(target), |_| true).is_free() {
+        if all_free {
             decision.proved_free = true;
             decision.preferred_free = true;
             decision.tests = problem.tests;

@@ -8,10 +8,12 @@ use crate::model::{Command, CommandBox};
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SecondaryResult {
-    /// Inclusion test of the whole admissible box `U` against this secondary.
+    /// Inclusion test of the whole admissible box `U` against this secondary (of the
+    /// preferred command when the decision took the fast path).
     pub test: Inclusion,
     /// Collision box `J_j` (seed, bisect): commands outside it are free of this secondary
-    /// (proved for bisect; claimed by the seed's algorithm). `None`: all of `U` is.
+    /// (proved for bisect; claimed by the seed's algorithm). `None`: all of `U` is. On the
+    /// fast path no free set is computed and this is all of `U`.
     pub collision_box: Option<CommandBox>,
 }
 
