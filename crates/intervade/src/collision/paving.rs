@@ -25,7 +25,7 @@ pub struct PavingCounts {
     pub tested: usize,
 }
 
-/// Paves `u` with `stack` as working memory; writes proved-free boxes into `free`.
+/// Paves `u` with `stack` as working memory (a queue); writes proved-free boxes into `free`.
 ///
 /// `eps` is relative to `u`'s widths; at most `max_boxes` boxes are tested.
 pub fn pave(
@@ -41,11 +41,14 @@ pub fn pave(
         return counts;
     }
     let scale = [u.speed.width(), u.yaw.width(), u.pitch.width()];
+    // Breadth first (a ring buffer), so that a budget cut leaves boxes of even size.
+    let cap = stack.len();
+    let (mut head, mut len) = (0, 1);
     stack[0] = *u;
-    let mut len = 1;
     while len > 0 {
+        let b = stack[head];
+        head = (head + 1) % cap;
         len -= 1;
-        let b = stack[len];
         if counts.tested == max_boxes {
             counts.undecided += len + 1;
             break;
@@ -62,10 +65,10 @@ pub fn pave(
             }
             Inclusion::Colliding => counts.colliding += 1,
             Inclusion::Undecided => match widest(&b, &scale, eps) {
-                Some(dim) if len + 2 <= stack.len() => {
+                Some(dim) if len + 2 <= cap => {
                     let (lo, hi) = b.bisect(dim);
-                    stack[len] = hi;
-                    stack[len + 1] = lo;
+                    stack[(head + len) % cap] = lo;
+                    stack[(head + len + 1) % cap] = hi;
                     len += 2;
                 }
                 _ => counts.undecided += 1,

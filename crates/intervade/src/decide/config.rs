@@ -119,7 +119,7 @@ impl Config {
             }
         }
         if self.time.max_slices == 0 || self.time.max_slices > MAX_SLICES {
-            return Err(Error::new("config.time.max_slices", "must be within 1..=64"));
+            return Err(Error::new("config.time.max_slices", "must be within 1..=32"));
         }
         if self.grid == 0 || self.grid > 16 {
             return Err(Error::new("config.grid", "must be within 1..=16"));

@@ -6,7 +6,7 @@ use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
 use crate::collision::{bisect_collision_box, pave, seed_collision_box};
 use crate::error::{finite, Error};
-use crate::interval::Inclusion;
+use crate::interval::{IBox3, Inclusion};
 use crate::model::{Agent, Command, CommandBox};
 use crate::real::Real;
 use crate::secondary::Secondary;
@@ -43,8 +43,13 @@ pub fn decide_with<'s>(
     if n > buffers.prepared.len() || n > buffers.results.len() {
         return Err(Error::new("secondaries", "more secondaries than the buffers' capacity"));
     }
+    // Broad phase: a secondary whose coarse bounds stay out of the primary's reach over the
+    // horizon is free of every command and is not prepared (its slot stays `None`).
+    let primary_reach = IBox3::centered(agent.state.position, agent.limits.speed_max * config.horizon * 1.000001);
     for (slot, s) in buffers.prepared.iter_mut().zip(secondaries) {
-        *slot = Some(s.prepare(config.horizon)?);
+        let reach = (agent.radius + s.radius + config.margin) * 1.000001;
+        let far = s.coarse_bounds(config.horizon).is_some_and(|b| (primary_reach - b).norm2_lower() > reach * reach);
+        *slot = if far { None } else { Some(s.prepare(config.horizon)?) };
     }
     let u = agent.admissible(config.dt)?;
     let mut problem = Problem::new(agent, config, &buffers.prepared[..n]);
@@ -70,13 +75,10 @@ pub fn decide_with<'s>(
     // Fast path: the preferred command itself is proved free. No free set is computed, so
     // each result says so: its box is all of U and its test is the preferred command's.
     if cost.is_none() && config.strategy == super::Strategy::GoalDirected {
-        let point = CommandBox::point(target);
-        let mut all_free = true;
-        for (j, r) in results.iter_mut().enumerate() {
-            let test = if all_free { problem.test_one(&point, j) } else { Inclusion::Undecided };
-            all_free &= test.is_free();
-            *r = SecondaryResult { test, collision_box: Some(u) };
+        for r in results.iter_mut() {
+            *r = SecondaryResult { test: Inclusion::Undecided, collision_box: Some(u) };
         }
+        let all_free = problem.test_each_until_not_free(&CommandBox::point(target), |j, test| results[j].test = test);
         if all_free {
             decision.proved_free = true;
             decision.preferred_free = true;

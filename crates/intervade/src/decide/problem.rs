@@ -55,6 +55,24 @@ impl<'a, 's> Problem<'a, 's> {
         test_motion_secondary(motion, s, self.reach(s), self.horizon, self.time)
     }
 
+    /// The test of box `b` against each secondary in turn, written by `record`, stopping
+    /// (and returning false) at the first that is not free.
+    pub(crate) fn test_each_until_not_free(
+        &mut self,
+        b: &CommandBox,
+        mut record: impl FnMut(usize, Inclusion),
+    ) -> bool {
+        let motion = self.motion(b);
+        for j in 0..self.secondaries.len() {
+            let t = self.test_motion(&motion, j);
+            record(j, t);
+            if !t.is_free() {
+                return false;
+            }
+        }
+        true
+    }
+
     /// The conjunction over the secondaries `j` with `active(j)`, stopping at the first `0`.
     pub(crate) fn test_all(&mut self, b: &CommandBox, active: impl Fn(usize) -> bool) -> Inclusion {
         let motion = self.motion(b);

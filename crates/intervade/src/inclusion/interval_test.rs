@@ -10,13 +10,13 @@
 //!   (linear in `t`, so the minimum is at an end), `m_v = min n·v`, `M_w = max n·w`; if that
 //!   bound exceeds `R·|n|` then `|X| >= R` on the whole slice.
 
-use crate::interval::{IBox3, Inclusion, Interval};
+use crate::interval::{down, up, IBox3, Inclusion, Interval};
 use crate::model::Vec3;
 use crate::real::Real;
 use crate::secondary::Prepared;
 
 /// Most slices one test evaluates (the time-bisection budget).
-pub const MAX_SLICES: usize = 64;
+pub const MAX_SLICES: usize = 32;
 
 /// Budget of the time bisection.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,7 +28,7 @@ pub struct TimeBisection {
 
 impl Default for TimeBisection {
     fn default() -> Self {
-        Self { max_slices: 16 }
+        Self { max_slices: 4 }
     }
 }
 
@@ -59,8 +59,8 @@ pub fn test_motion_secondary(
     horizon: Real,
     budget: TimeBisection,
 ) -> Inclusion {
-    let reach2_up = (reach * reach).next_up();
-    let reach2_down = (reach * reach).next_down();
+    let reach2_up = up(reach * reach);
+    let reach2_down = down(reach * reach);
     let mut stack = [(0.0, 0.0); MAX_SLICES + 1];
     stack[0] = (0.0, horizon);
     let mut len = 1;
@@ -132,7 +132,7 @@ fn slice(p: &PrimaryMotion, s: &Prepared, reach2_up: Real, reach2_down: Real, t0
     }
     let lower = projection_lower(p, &a, n, t0, t1);
     // |X| >= n·X / |n| >= R  ⇐  n·X >= 0 and (n·X)² >= R²·|n|², all rounded the safe way.
-    if lower > 0.0 && (lower * lower).next_down() >= (reach2_up * n2_up).next_up() {
+    if lower > 0.0 && down(lower * lower) >= up(reach2_up * n2_up) {
         Slice::Free
     } else {
         Slice::Undecided
@@ -142,13 +142,13 @@ fn slice(p: &PrimaryMotion, s: &Prepared, reach2_up: Real, reach2_down: Real, t0
 /// Lower bound of `n · X(t)` over the slice (see the module comment).
 fn projection_lower(p: &PrimaryMotion, a: &crate::secondary::Affine, n: Vec3, t0: Real, t1: Real) -> Real {
     let np = IBox3::point(p.position).support_min(n);
-    let base = (np - a.base.support_max(n)).next_down();
+    let base = down(np - a.base.support_max(n));
     let m_v = Interval::point(p.velocity.support_min(n));
     let m_w = Interval::point(a.rate.support_max(n));
     let (t0i, t1i) = (Interval::point(t0), Interval::point(t1));
     let f0 = t0i * m_v;
     let f1 = t1i * m_v - (t1i - t0i) * m_w;
-    (base + f0.lo.min(f1.lo)).next_down()
+    down(base + f0.lo.min(f1.lo))
 }
 
 /// Lower bound of `|X(t)|` over the slice: the better of the box and projection bounds.

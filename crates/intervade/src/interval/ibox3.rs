@@ -1,6 +1,6 @@
 //! Boxes of three intervals: enclosures of sets of points or vectors in space.
 
-use super::Interval;
+use super::{down, up, Interval};
 use crate::model::Vec3;
 use crate::real::Real;
 use core::ops::{Add, Sub};
@@ -66,22 +66,22 @@ impl IBox3 {
     /// Lower bound of `|v|²` over the box.
     #[inline]
     pub fn norm2_lower(self) -> Real {
-        let sq = |m: Real| (m * m).next_down().max(0.0);
-        ((sq(self.x.mig()) + sq(self.y.mig())).next_down() + sq(self.z.mig())).next_down().max(0.0)
+        let sq = |m: Real| down(m * m).max(0.0);
+        down(down(sq(self.x.mig()) + sq(self.y.mig())) + sq(self.z.mig())).max(0.0)
     }
 
     /// Upper bound of `|v|²` over the box.
     #[inline]
     pub fn norm2_upper(self) -> Real {
-        let sq = |m: Real| (m * m).next_up();
-        ((sq(self.x.mag()) + sq(self.y.mag())).next_up() + sq(self.z.mag())).next_up()
+        let sq = |m: Real| up(m * m);
+        up(up(sq(self.x.mag()) + sq(self.y.mag())) + sq(self.z.mag()))
     }
 
     /// Lower bound of `n · v` over the box, for a point direction `n`.
     #[inline]
     pub fn support_min(self, n: Vec3) -> Real {
-        let t = |i: Interval, k: Real| (i.lo * k).min(i.hi * k).next_down();
-        ((t(self.x, n.x) + t(self.y, n.y)).next_down() + t(self.z, n.z)).next_down()
+        let t = |i: Interval, k: Real| down((i.lo * k).min(i.hi * k));
+        down(down(t(self.x, n.x) + t(self.y, n.y)) + t(self.z, n.z))
     }
 
     /// Upper bound of `n · v` over the box, for a point direction `n`.

@@ -18,14 +18,20 @@ pub struct Interval {
     pub hi: Real,
 }
 
+/// A value `<=` `next_down(x)`: `|x|·2^-52 >= ulp(x)` (and `MIN_POSITIVE` covers zero and
+/// subnormals), so the subtraction moves at least one ulp down. Branch-free, unlike
+/// `f64::next_down`, and at most two ulps wide.
 #[inline]
-fn down(x: Real) -> Real {
-    x.next_down()
+pub(crate) fn down(x: Real) -> Real {
+    let x = x.clamp(Real::NEG_INFINITY, Real::MAX); // +∞ (overflow) would give ∞ - ∞ = NaN: start from MAX.
+    x - (x.abs() * Real::EPSILON + Real::MIN_POSITIVE)
 }
 
+/// A value `>=` `next_up(x)` (see [`down`]).
 #[inline]
-fn up(x: Real) -> Real {
-    x.next_up()
+pub(crate) fn up(x: Real) -> Real {
+    let x = x.clamp(Real::MIN, Real::INFINITY); // -∞ (overflow) would give -∞ + ∞ = NaN: start from -MAX.
+    x + (x.abs() * Real::EPSILON + Real::MIN_POSITIVE)
 }
 
 impl Interval {

@@ -9,3 +9,4 @@ mod trig;
 pub use ibox3::IBox3;
 pub use inclusion_value::Inclusion;
 pub use interval::Interval;
+pub(crate) use interval::{down, up};

@@ -44,6 +44,10 @@ impl Interval {
     /// Range of a 2π-periodic function with value `a` at `lo`, `b` at `hi`, maxima 1 at
     /// `max_at + 2kπ` and minima -1 at `min_at + 2kπ`, monotone in between.
     fn trig_range(self, a: Real, b: Real, max_at: Real, min_at: Real) -> Interval {
+        if self.lo == self.hi {
+            // A point: no extreme can lie strictly inside.
+            return Interval::new_unchecked(down2(a), up2(a));
+        }
         if self.width() >= TAU {
             return Interval::new_unchecked(-1.0, 1.0);
         }

@@ -31,7 +31,8 @@ impl CommandBox {
         if speed.lo < 0.0 {
             return Err(Error::new("command_box.speed", "must be non-negative"));
         }
-        if yaw.hi - yaw.lo > TAU {
+        // A few ulps of slack: `[y, y + 2π]` computed in floats may exceed 2π by rounding.
+        if yaw.hi - yaw.lo > TAU * (1.0 + 8.0 * Real::EPSILON) {
             return Err(Error::new("command_box.yaw", "span must be at most 2*pi"));
         }
         if pitch.lo < -crate::real::FRAC_PI_2 || pitch.hi > crate::real::FRAC_PI_2 {

@@ -156,11 +156,7 @@ impl Reach {
     }
 
     fn step_of(&self, t: Real) -> usize {
-        let k = crate::real::floor(t / self.dt);
-        if k <= 0.0 {
-            0
-        } else {
-            (k as usize).min(self.steps - 1)
-        }
+        // Truncation is floor for t >= 0; negative and NaN casts saturate to 0.
+        ((t / self.dt) as usize).min(self.steps - 1)
     }
 }

@@ -84,6 +84,31 @@ impl<'a> Secondary<'a> {
         Ok(Self { motion, radius })
     }
 
+    /// A box holding every position over `[0, horizon]`, from bounds alone (no trigonometry):
+    /// the broad phase of one decision (DESIGN §6). `None` when no cheap bound is known.
+    pub fn coarse_bounds(&self, horizon: Real) -> Option<IBox3> {
+        let h = Interval::new_unchecked(0.0, horizon);
+        let ball = |b: IBox3, speed: Real| {
+            // Any motion at speed <= speed_max stays within that distance, on every axis.
+            let r = Interval::point(speed) * Interval::point(horizon);
+            IBox3::new(
+                b.x + Interval::new_unchecked(-r.hi, r.hi),
+                b.y + Interval::new_unchecked(-r.hi, r.hi),
+                b.z + Interval::new_unchecked(-r.hi, r.hi),
+            )
+        };
+        match &self.motion {
+            Motion::Static(o) => Some(o.bounds()),
+            Motion::ConstantVelocity(cv) => Some(cv.position + cv.velocity.mul_interval(h)),
+            Motion::Waypoints(_) => None,
+            Motion::Random(r) => Some(ball(r.state.position, r.limits.speed_max)),
+            Motion::Cooperative(c) => {
+                let shared = c.shared.map_or(0.0, |s| s.speed);
+                Some(ball(c.mover.state.position, c.mover.limits.speed_max.max(shared)))
+            }
+        }
+    }
+
     /// Precomputes what every test over `[0, horizon]` needs.
     pub fn prepare(&self, horizon: Real) -> Result<Prepared<'a>, Error> {
         let motion = match self.motion {

@@ -12,8 +12,19 @@ const COPLANAR_TOLERANCE: Real = 1e-12;
 /// still counts as inside.
 const CONTAINMENT_MARGIN: Real = 1e-6;
 
-/// The report's test of sector `secondary` against sector `primary`: `1` disjoint, `[0,1]`
-/// partial overlap, `0` one inside the other. Only for coplanar sectors (see the module doc).
+/// The report's geometric test (§3.2, Table 1) of sector `secondary` against sector `primary`:
+/// [`Inclusion::Free`] (`1`) if they are disjoint, [`Inclusion::Colliding`] (`0`) if one lies
+/// inside the other, [`Inclusion::Undecided`] (`[0,1]`) if they overlap in part. Touching
+/// counts as overlap; containment allows 1e-6 (m, rad) of slack.
+///
+/// Built from the sub-interval interactions of the two boundaries (inner arc, outer arc, two
+/// bounding segments: arc–arc, segment–arc, segment–segment) and a containment check.
+/// End positions only, no radii, floating point: **not** claimed sound; the sound test is
+/// [`test_motion_secondary`](crate::inclusion::test_motion_secondary).
+///
+/// # Errors
+/// An invalid sector (its field). `sector.pitch` unless both sectors lie in a common plane
+/// (pitch 0 and equal origin z, within 1e-12): the report's head-on restriction.
 pub fn test_sector_sector(primary: &Sector, secondary: &Sector) -> Result<Inclusion, Error> {
     let primary = validated(primary)?;
     let secondary = validated(secondary)?;
@@ -33,6 +44,7 @@ fn validated(s: &Sector) -> Result<Sector, Error> {
     Sector::new(s.origin, s.range, s.yaw, s.pitch)
 }
 
+/// `0` if one holds the other, `[0,1]` if they overlap otherwise, `1` if disjoint.
 fn classify(a: &PlanarSector, b: &PlanarSector) -> Inclusion {
     if contains_sector_sector(a, b) || contains_sector_sector(b, a) {
         Inclusion::Colliding
@@ -156,6 +168,14 @@ mod tests {
     }
 
     #[test]
+    fn apex_on_the_boundary_is_inside_unless_an_edge_runs_along_it() {
+        let edges_inward = sector_at(0.75, 0.0, (0.0, 0.1), (30.0 * DEG, 60.0 * DEG));
+        let edge_along = sector_at(0.75, 0.0, (0.0, 0.1), (0.0, 60.0 * DEG));
+        assert_eq!(test(&quarter(), &edges_inward), Inclusion::Colliding);
+        assert_eq!(test(&quarter(), &edge_along), Inclusion::Undecided);
+    }
+
+    #[test]
     fn touching_from_outside_is_not_free() {
         // Shares the quarter's yaw-0 line from below.
         let below = sector_at(0.75, 0.0, (0.1, 0.2), (-90.0 * DEG, 0.0));
@@ -240,11 +260,22 @@ mod tests {
         let turns = (atan2(dy, dx) - s.yaw.lo) / TAU;
         let past = TAU * (turns - floor(turns));
         let in_yaw = if margin >= 0.0 {
-            span >= TAU || (margin <= past && past <= span - margin)
+            margin <= past && past <= span - margin
         } else {
-            span >= TAU - 1e-9 || past <= span - margin || past >= TAU + margin || r <= -margin
+            past <= span - margin || past >= TAU + margin || r <= -margin
         };
-        r >= s.range.lo + margin && r <= s.range.hi - margin && in_yaw
+        let full_turn = span >= TAU - 1e-9;
+        r >= s.range.lo + margin && r <= s.range.hi - margin && (full_turn || in_yaw)
+    }
+
+    /// The first sample of `s` strictly (by `margin`) inside `region`, if any.
+    fn first_sample_inside(
+        s: &Sector,
+        fractions: &[(Real, Real)],
+        region: &Sector,
+        margin: Real,
+    ) -> Option<(Real, Real)> {
+        fractions.iter().map(|&f| sample(s, f)).find(|&p| inside(region, p, margin))
     }
 
     fn fractions() -> impl Strategy<Value = [(Real, Real); SAMPLES]> {
@@ -260,23 +291,24 @@ mod tests {
         }
 
         #[test]
-        fn free_never_when_a_sample_is_strictly_inside(a in any_sector(), b in any_sector(), fa in fractions(), fb in fractions()) {
+        fn free_never_when_a_sample_is_strictly_inside(
+            a in any_sector(), b in any_sector(), fa in fractions(), fb in fractions()
+        ) {
             if test(&a, &b) == Inclusion::Free {
-                for &f in &fa {
-                    prop_assert!(!inside(&b, sample(&a, f), STRICT), "sample {:?} of {:?} inside {:?}", sample(&a, f), a, b);
-                }
-                for &f in &fb {
-                    prop_assert!(!inside(&a, sample(&b, f), STRICT), "sample {:?} of {:?} inside {:?}", sample(&b, f), b, a);
-                }
+                prop_assert_eq!(first_sample_inside(&a, &fa, &b, STRICT), None, "{:?} / {:?}", a, b);
+                prop_assert_eq!(first_sample_inside(&b, &fb, &a, STRICT), None, "{:?} / {:?}", b, a);
             }
         }
 
         #[test]
-        fn colliding_means_one_holds_every_sample_of_the_other(a in any_sector(), b in any_sector(), fa in fractions(), fb in fractions()) {
+        fn colliding_means_one_holds_every_sample_of_the_other(
+            a in any_sector(), b in any_sector(), fa in fractions(), fb in fractions()
+        ) {
             if test(&a, &b) == Inclusion::Colliding {
-                let b_in_a = fb.iter().all(|&f| inside(&a, sample(&b, f), -10.0 * STRICT));
-                let a_in_b = fa.iter().all(|&f| inside(&b, sample(&a, f), -10.0 * STRICT));
-                prop_assert!(a_in_b || b_in_a, "{:?} and {:?}", a, b);
+                let loosely_in = |s: &Sector, p| inside(s, p, -10.0 * STRICT);
+                let b_in_a = fb.iter().all(|&f| loosely_in(&a, sample(&b, f)));
+                let a_in_b = fa.iter().all(|&f| loosely_in(&b, sample(&a, f)));
+                prop_assert!(a_in_b || b_in_a, "{:?} / {:?}", a, b);
             }
         }
     }

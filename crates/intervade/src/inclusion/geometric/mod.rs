@@ -26,16 +26,19 @@
 //! is a full annulus (or disk) without bounding lines.
 //!
 //! # Tolerances
-//! Sub-intervals closer than 1e-9 (m, or rad for angles) count as meeting, so touching sets are never `1`. Containment is tested on the inner sector shrunk by
-//! 1e-6 (m and rad), so a sector touching the other's boundary from inside (Table 1, case 3)
-//! is `0`; one poking out by less than that also is.
+//! Sub-intervals closer than 1e-9 (m, or rad for angles) count as meeting, so touching sets
+//! are never `1`. Containment is tested on the inner sector shrunk by 1e-6 (m and rad), so a
+//! sector touching the other's boundary from inside (Table 1, case 3) is `0`; so is one
+//! poking out by less than that. The cut moves the apex by only 1e-6 m, so a sector with its
+//! apex on the other's boundary and an edge along it stays touching and is `[0,1]`.
 //!
 //! # Limits (not hidden)
-//! - Exact only for sectors in a common plane: both pitch intervals at 0 and the same origin
-//!   height (within 1e-12). Anything else is rejected with an error on `sector.pitch`: the
-//!   report's "head-on" restriction. Use the interval test for 3D.
+//! - Only for sectors in a common plane: both pitch intervals at 0 and the same origin height
+//!   (within 1e-12). Anything else is rejected with an error on `sector.pitch`: the report's
+//!   "head-on" restriction. Use the interval test for 3D.
 //! - End positions only, no radii, plain floating point: this test is **not** claimed sound.
-//!   The sound test is [`test_motion_secondary`](super::test_motion_secondary).
+//!   The sound test is [`test_motion_secondary`](crate::inclusion::test_motion_secondary).
+//!   Its `0` is "one sector inside the other", not "every command collides" (DESIGN §3).
 //!
 //! [`Inclusion::Colliding`]: crate::Inclusion::Colliding
 //! [`Inclusion::Undecided`]: crate::Inclusion::Undecided

@@ -79,7 +79,7 @@ pub(super) fn intersects_segment_segment(s: &Segment, t: &Segment) -> bool {
         .min(distance_point_segment(s.end, t))
         .min(distance_point_segment(t.start, s))
         .min(distance_point_segment(t.end, s));
-    nearest_end <= LENGTH_TOLERANCE
+    crosses_segment_segment(s, t) || nearest_end <= LENGTH_TOLERANCE
 }
 
 /// Whether each segment has its ends strictly on opposite sides of the other's line.
