@@ -22,8 +22,7 @@ impl core::fmt::Display for Error {
     }
 }
 
-#[cfg(feature = "std")]
-impl std::error::Error for Error {}
+impl core::error::Error for Error {}
 
 /// `Ok(x)` if `x` is finite, else an error naming `field`.
 pub(crate) fn finite(field: &'static str, x: crate::Real) -> Result<crate::Real, Error> {

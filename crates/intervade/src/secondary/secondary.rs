@@ -39,6 +39,8 @@ pub struct Prepared<'a> {
     pub radius: Real,
 }
 
+// No heap: a random mover's reach is stored inline, hence the large variant.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum PreparedMotion<'a> {
     Fixed(Affine),
