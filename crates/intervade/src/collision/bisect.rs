@@ -21,7 +21,7 @@ pub fn bisect_collision_box(
     let mut j = *u;
     for (dim, &n) in steps.iter().enumerate() {
         let full = j.get(dim);
-        if full.width() == 0.0 {
+        if full.is_point() {
             continue;
         }
         // Proved free: [full.lo, a] and [b, full.hi]; unknown: (a, b) at most.

@@ -23,7 +23,7 @@ pub fn seed_collision_box(
     }
     let mut j = *u;
     for (dim, &n) in steps.iter().enumerate() {
-        if u.get(dim).width() == 0.0 {
+        if u.get(dim).is_point() {
             continue;
         }
         let (mut l, mut r) = u.bisect(dim);

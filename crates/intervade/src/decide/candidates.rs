@@ -65,7 +65,7 @@ pub(crate) fn for_each_paving_candidate(free: &[CommandBox], target: &Command, m
 /// Up to 16 evenly spaced points of `i` (one, the midpoint, if degenerate or `n == 1`).
 fn lattice(i: Interval, n: usize) -> ([Real; 16], usize) {
     let mut pts = [i.mid(); 16];
-    if i.width() == 0.0 || n <= 1 {
+    if i.is_point() || n <= 1 {
         return (pts, 1);
     }
     let n = n.min(16);

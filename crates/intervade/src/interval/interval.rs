@@ -58,10 +58,20 @@ impl Interval {
         Self { lo: down(c - r), hi: up(c + r) }
     }
 
-    /// Width `hi - lo`, rounded up.
+    /// Width `hi - lo`, rounded up; exactly 0 for a point.
     #[inline]
     pub fn width(self) -> Real {
-        up(self.hi - self.lo)
+        if self.is_point() {
+            0.0
+        } else {
+            up(self.hi - self.lo)
+        }
+    }
+
+    /// Whether the interval is a single number.
+    #[inline]
+    pub fn is_point(self) -> bool {
+        self.lo == self.hi
     }
 
     /// Midpoint (rounded to nearest; always inside the interval).

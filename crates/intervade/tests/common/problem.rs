@@ -40,13 +40,15 @@ fn box_around(rng: &mut Rng, c: Vec3, max_half: f64) -> IBox3 {
 
 fn limits(rng: &mut Rng) -> Limits {
     let speed_max = rng.uniform(0.5, 2.5);
+    // A third are planar (pitch fixed at 0: a degenerate command dimension).
+    let planar = rng.below(3) == 0;
     Limits::new(
         rng.uniform(0.0, 0.3 * speed_max),
         speed_max,
         rng.uniform(0.5, 10.0),
         rng.uniform(0.2, 30.0),
-        rng.uniform(0.0, 4.0),
-        rng.uniform(0.0, 1.3),
+        if planar { 0.0 } else { rng.uniform(0.0, 4.0) },
+        if planar { 0.0 } else { rng.uniform(0.0, 1.3) },
     )
     .unwrap()
 }
