@@ -30,6 +30,12 @@ pub fn cos(x: Real) -> Real {
     libm::cos(x)
 }
 
+/// Sine and cosine with one shared range reduction; each within one ulp.
+#[inline]
+pub fn sincos(x: Real) -> (Real, Real) {
+    libm::sincos(x)
+}
+
 /// Four-quadrant arctangent (used only for preferences, never inside a proof).
 #[inline]
 pub fn atan2(y: Real, x: Real) -> Real {

@@ -87,6 +87,13 @@ pub fn decide_with<'s>(
         }
     }
 
+    // Many tests are coming: cache each secondary's enclosures of the first time slices.
+    let tests_so_far = problem.tests;
+    for p in buffers.prepared[..n].iter_mut().flatten() {
+        p.cache_slices(config.horizon);
+    }
+    let mut problem = Problem::new(agent, config, &buffers.prepared[..n]);
+    problem.tests = tests_so_far;
     let mut best: Option<(Real, Command)> = None;
     let mut consider = |p: &Problem, c: Command| {
         let s = score(p, &c);

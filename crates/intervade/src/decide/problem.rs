@@ -2,8 +2,8 @@
 
 use super::Config;
 use crate::inclusion::{clearance_motion_secondary, test_motion_secondary, PrimaryMotion, TimeBisection};
-use crate::interval::Inclusion;
-use crate::model::{Agent, Command, CommandBox, Vec3};
+use crate::interval::{IBox3, Inclusion, Interval};
+use crate::model::{direction_enclosure, Agent, Command, CommandBox, Vec3};
 use crate::real::Real;
 use crate::secondary::Prepared;
 
@@ -19,6 +19,8 @@ pub(crate) struct Problem<'a, 's> {
     time: TimeBisection,
     pub(crate) secondaries: &'a [Option<Prepared<'s>>],
     pub(crate) tests: usize,
+    /// Direction enclosure of the last (yaw, pitch) pair: bisection along speed reuses it.
+    direction: Option<(Interval, Interval, IBox3)>,
 }
 
 impl<'a, 's> Problem<'a, 's> {
@@ -31,6 +33,7 @@ impl<'a, 's> Problem<'a, 's> {
             time: config.time,
             secondaries,
             tests: 0,
+            direction: None,
         }
     }
 
@@ -39,8 +42,16 @@ impl<'a, 's> Problem<'a, 's> {
         ((self.radius + s.radius).next_up() + self.margin).next_up()
     }
 
-    fn motion(&self, b: &CommandBox) -> PrimaryMotion {
-        PrimaryMotion { position: self.position, velocity: b.velocity_enclosure() }
+    fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
+        let direction = match self.direction {
+            Some((yaw, pitch, d)) if yaw == b.yaw && pitch == b.pitch => d,
+            _ => {
+                let d = direction_enclosure(b.yaw, b.pitch);
+                self.direction = Some((b.yaw, b.pitch, d));
+                d
+            }
+        };
+        PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed) }
     }
 
     /// The inclusion test of box `b` against secondary `j`.
@@ -90,7 +101,7 @@ impl<'a, 's> Problem<'a, 's> {
 
     /// Lower bound of the smallest clearance of command `c` over all secondaries (m).
     pub(crate) fn clearance(&self, c: &Command) -> Real {
-        let motion = self.motion(&CommandBox::point(*c));
+        let motion = PrimaryMotion { position: self.position, velocity: CommandBox::point(*c).velocity_enclosure() };
         let horizon = self.horizon;
         self.secondaries
             .iter()

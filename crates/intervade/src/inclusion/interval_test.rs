@@ -13,7 +13,7 @@
 use crate::interval::{down, up, IBox3, Inclusion, Interval};
 use crate::model::Vec3;
 use crate::real::Real;
-use crate::secondary::Prepared;
+use crate::secondary::{Affine, Prepared};
 
 /// Most slices one test evaluates (the time-bisection budget).
 pub const MAX_SLICES: usize = 32;
@@ -61,23 +61,24 @@ pub fn test_motion_secondary(
 ) -> Inclusion {
     let reach2_up = up(reach * reach);
     let reach2_down = down(reach * reach);
-    let mut stack = [(0.0, 0.0); MAX_SLICES + 1];
-    stack[0] = (0.0, horizon);
+    // (t0, t1, node): node is the slice's index in the dyadic tree of [0, horizon].
+    let mut stack = [(0.0, 0.0, 0usize); MAX_SLICES + 1];
+    stack[0] = (0.0, horizon, 0);
     let mut len = 1;
     let mut evaluations = 0;
     let max = budget.max_slices.clamp(1, MAX_SLICES);
     let mut undecided = false;
     while len > 0 {
         len -= 1;
-        let (t0, t1) = stack[len];
+        let (t0, t1, node) = stack[len];
         evaluations += 1;
-        match slice(primary, secondary, reach2_up, reach2_down, t0, t1) {
+        match slice(primary, secondary, reach2_up, reach2_down, t0, t1, node) {
             Slice::Free => {}
             Slice::Colliding => return Inclusion::Colliding,
             Slice::Undecided if evaluations + len + 2 <= max => {
                 let m = 0.5 * (t0 + t1);
-                stack[len] = (m, t1);
-                stack[len + 1] = (t0, m);
+                stack[len] = (m, t1, 2 * node + 2);
+                stack[len + 1] = (t0, m, 2 * node + 1);
                 len += 2;
             }
             Slice::Undecided => undecided = true,
@@ -109,16 +110,46 @@ pub fn clearance_motion_secondary(
     best - reach
 }
 
-fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> (IBox3, crate::secondary::Affine) {
-    let a = s.enclose(t0, t1);
-    let t = Interval::new_unchecked(t0, t1);
-    let tau = Interval::point(t1) - Interval::point(t0);
-    let tau = Interval::new_unchecked(0.0, tau.hi);
-    (IBox3::point(p.position) + p.velocity.mul_interval(t) - a.base - a.rate.mul_interval(tau), a)
+fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real, node: usize) -> (IBox3, Affine) {
+    let a = s.enclose_slice(node, t0, t1);
+    let tau = up(t1 - t0);
+    let x = IBox3::new(
+        relative_interval(p.position.x, p.velocity.x, a.base.x, a.rate.x, t0, t1, tau),
+        relative_interval(p.position.y, p.velocity.y, a.base.y, a.rate.y, t0, t1, tau),
+        relative_interval(p.position.z, p.velocity.z, a.base.z, a.rate.z, t0, t1, tau),
+    );
+    (x, a)
 }
 
-fn slice(p: &PrimaryMotion, s: &Prepared, reach2_up: Real, reach2_down: Real, t0: Real, t1: Real) -> Slice {
-    let (x, a) = relative_box(p, s, t0, t1);
+/// `{p + t·v − b − τ·w : t ∈ [t0, t1], τ ∈ [0, tau], v, b, w in their intervals}` on one axis.
+///
+/// Each end is a sum of four terms evaluated in floats and widened once: two products and
+/// three additions err by at most `4u·Σ|terms|` (`u = ε/2`, first order), the widening
+/// subtraction by `u·Σ` more; `4ε·Σ|terms| = 8u·Σ`, plus `MIN_POSITIVE` for underflow,
+/// bounds both with room to spare.
+#[inline]
+fn relative_interval(p: Real, v: Interval, b: Interval, w: Interval, t0: Real, t1: Real, tau: Real) -> Interval {
+    // t·v over t ∈ [t0, t1] (t0 >= 0) is spanned by its end products; τ·w by 0 and tau·w.
+    let (tv_lo, tv_hi) = ((v.lo * t0).min(v.lo * t1), (v.hi * t0).max(v.hi * t1));
+    let (tw_lo, tw_hi) = ((w.lo * tau).min(0.0), (w.hi * tau).max(0.0));
+    let lo = p + tv_lo - b.hi - tw_hi;
+    let hi = p + tv_hi - b.lo - tw_lo;
+    let err = |a: Real, c: Real, d: Real, e: Real| {
+        (a.abs() + c.abs() + d.abs() + e.abs()) * (4.0 * Real::EPSILON) + 4.0 * Real::MIN_POSITIVE
+    };
+    Interval::new_unchecked(lo - err(p, tv_lo, b.hi, tw_hi), hi + err(p, tv_hi, b.lo, tw_lo))
+}
+
+fn slice(
+    p: &PrimaryMotion,
+    s: &Prepared,
+    reach2_up: Real,
+    reach2_down: Real,
+    t0: Real,
+    t1: Real,
+    node: usize,
+) -> Slice {
+    let (x, a) = relative_box(p, s, t0, t1, node);
     if x.norm2_lower() >= reach2_up {
         return Slice::Free;
     }
@@ -140,7 +171,7 @@ fn slice(p: &PrimaryMotion, s: &Prepared, reach2_up: Real, reach2_down: Real, t0
 }
 
 /// Lower bound of `n · X(t)` over the slice (see the module comment).
-fn projection_lower(p: &PrimaryMotion, a: &crate::secondary::Affine, n: Vec3, t0: Real, t1: Real) -> Real {
+fn projection_lower(p: &PrimaryMotion, a: &Affine, n: Vec3, t0: Real, t1: Real) -> Real {
     let np = IBox3::point(p.position).support_min(n);
     let base = down(np - a.base.support_max(n));
     let m_v = Interval::point(p.velocity.support_min(n));
@@ -153,7 +184,7 @@ fn projection_lower(p: &PrimaryMotion, a: &crate::secondary::Affine, n: Vec3, t0
 
 /// Lower bound of `|X(t)|` over the slice: the better of the box and projection bounds.
 fn slice_distance_lower(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> Real {
-    let (x, a) = relative_box(p, s, t0, t1);
+    let (x, a) = relative_box(p, s, t0, t1, usize::MAX);
     let by_box = crate::real::sqrt(x.norm2_lower()).next_down().max(0.0);
     let n = x.mid();
     let norm = crate::real::sqrt(IBox3::point(n).norm2_upper()).next_up();
@@ -162,4 +193,40 @@ fn slice_distance_lower(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> 
     }
     let by_projection = (projection_lower(p, &a, n, t0, t1) / norm).next_down();
     by_box.max(by_projection)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::relative_interval;
+    use crate::interval::Interval;
+    use inari::{interval as exact, Interval as Oracle};
+    use proptest::prelude::*;
+
+    fn ordered(a: f64, b: f64) -> Interval {
+        Interval::new_unchecked(a.min(b), a.max(b))
+    }
+
+    fn oracle(i: Interval) -> Oracle {
+        exact!(i.lo, i.hi).unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 20_000, failure_persistence: None, ..ProptestConfig::default() })]
+
+        /// The single-widening sum encloses inari's tight enclosure of the same expression.
+        #[test]
+        fn relative_interval_encloses_the_exact_set(
+            p in -1e4f64..1e4, v in (-50f64..50.0, -50f64..50.0), b in (-1e4f64..1e4, -1e4f64..1e4),
+            w in (-50f64..50.0, -50f64..50.0), t0 in 0f64..10.0, dt in 0f64..10.0,
+        ) {
+            let (v, b, w) = (ordered(v.0, v.1), ordered(b.0, b.1), ordered(w.0, w.1));
+            let t1 = t0 + dt;
+            let tau = crate::interval::up(t1 - t0);
+            let ours = relative_interval(p, v, b, w, t0, t1, tau);
+            let t = exact!(t0, t1).unwrap();
+            let taus = exact!(0.0, tau).unwrap();
+            let truth = Oracle::try_from((p, p)).unwrap() + t * oracle(v) - oracle(b) - taus * oracle(w);
+            prop_assert!(ours.lo <= truth.inf() && truth.sup() <= ours.hi, "{ours:?} misses {truth:?}");
+        }
+    }
 }

@@ -6,7 +6,7 @@
 //! counted in, which only widens the result (still an enclosure).
 
 use super::Interval;
-use crate::real::{cos, floor, sin, Real, FRAC_PI_2, PI, TAU};
+use crate::real::{cos, floor, sin, sincos, Real, FRAC_PI_2, PI, TAU};
 
 #[inline]
 fn down2(x: Real) -> Real {
@@ -39,6 +39,24 @@ impl Interval {
     pub fn cos(self) -> Interval {
         let (a, b) = (cos(self.lo), cos(self.hi));
         self.trig_range(a, b, 0.0, PI)
+    }
+
+    /// `({sin x}, {cos x})` over the interval, sharing the range reduction.
+    pub fn sin_cos(self) -> (Interval, Interval) {
+        let (sa, ca) = sincos(self.lo);
+        if self.lo == self.hi {
+            return (Interval::new_unchecked(down2(sa), up2(sa)), Interval::new_unchecked(down2(ca), up2(ca)));
+        }
+        let (sb, cb) = sincos(self.hi);
+        // Every extreme of sin and cos is a multiple of π/2: strictly between two of them
+        // both are monotone and the range is spanned by the end values.
+        let slack = 1e-12 * (1.0 + self.lo.abs().max(self.hi.abs()));
+        let q = floor(self.lo / FRAC_PI_2);
+        if self.lo > q * FRAC_PI_2 + slack && self.hi < (q + 1.0) * FRAC_PI_2 - slack {
+            let span = |a: Real, b: Real| Interval::new_unchecked(down2(a.min(b)), up2(a.max(b)));
+            return (span(sa, sb), span(ca, cb));
+        }
+        (self.trig_range(sa, sb, FRAC_PI_2, -FRAC_PI_2), self.trig_range(ca, cb, 0.0, PI))
     }
 
     /// Range of a 2π-periodic function with value `a` at `lo`, `b` at `hi`, maxima 1 at

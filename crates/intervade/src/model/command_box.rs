@@ -99,8 +99,7 @@ impl CommandBox {
     /// Enclosure of the velocities `s · d(yaw, pitch)` of the box's commands.
     #[inline]
     pub fn velocity_enclosure(&self) -> IBox3 {
-        let cg = self.pitch.cos();
-        IBox3::new(cg * self.yaw.cos(), cg * self.yaw.sin(), self.pitch.sin()).mul_interval(self.speed)
+        direction_enclosure(self.yaw, self.pitch).mul_interval(self.speed)
     }
 
     /// `yaw + 2kπ` closest to the box's yaw midpoint.
@@ -128,6 +127,14 @@ impl CommandBox {
     pub fn center(&self) -> Command {
         Command::new(self.speed.mid(), self.yaw.mid(), self.pitch.mid())
     }
+}
+
+/// Enclosure of the unit directions `d(yaw, pitch)` over the two intervals.
+#[inline]
+pub fn direction_enclosure(yaw: Interval, pitch: Interval) -> IBox3 {
+    let (sy, cy) = yaw.sin_cos();
+    let (sp, cp) = pitch.sin_cos();
+    IBox3::new(cp * cy, cp * sy, sp)
 }
 
 pub(crate) fn validate_interval(field: &'static str, i: Interval) -> Result<(), Error> {

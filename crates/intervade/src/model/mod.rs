@@ -11,7 +11,7 @@ mod vec3;
 pub use closest_approach::min_distance_linear;
 pub use command::Command;
 pub(crate) use command_box::validate_interval;
-pub use command_box::{CommandBox, DIMS};
+pub use command_box::{direction_enclosure, CommandBox, DIMS};
 pub use limits::Limits;
 pub use sector::Sector;
 pub use state::{Agent, AgentState};

@@ -85,8 +85,7 @@ impl RandomMover {
         let speed = clip(grow(self.state.speed, l.accel_max), l.speed_min, l.speed_max);
         let yaw = grow(self.state.yaw, l.yaw_rate_max);
         let pitch = clip(grow(self.state.pitch, l.pitch_rate_max), -l.pitch_max, l.pitch_max);
-        let cg = pitch.cos();
-        IBox3::new(cg * yaw.cos(), cg * yaw.sin(), pitch.sin()).mul_interval(speed)
+        crate::model::direction_enclosure(yaw, pitch).mul_interval(speed)
     }
 
     /// Reachable sets up to `horizon` (error if it needs more than [`MAX_STEPS`] steps).

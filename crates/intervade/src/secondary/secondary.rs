@@ -35,9 +35,16 @@ pub struct Secondary<'a> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Prepared<'a> {
     motion: PreparedMotion<'a>,
+    /// Enclosures of the first dyadic time slices of `[0, horizon]` (heap order: node `i`
+    /// has children `2i + 1`, `2i + 2`), which every test of this decision asks for again;
+    /// filled by [`Prepared::cache_slices`] once many tests are coming.
+    slices: Option<[Affine; CACHED_SLICES]>,
     /// The secondary's radius.
     pub radius: Real,
 }
+
+/// Dyadic time slices cached per prepared secondary: depths 0, 1 and 2.
+pub const CACHED_SLICES: usize = 7;
 
 // No heap: a random mover's reach is stored inline, hence the large variant.
 #[allow(clippy::large_enum_variant)]
@@ -120,7 +127,7 @@ impl<'a> Secondary<'a> {
             Motion::Random(r) => PreparedMotion::Reach(r.reach(horizon)?),
             Motion::Cooperative(c) => PreparedMotion::Reach(c.reach(horizon)?),
         };
-        Ok(Prepared { motion, radius: self.radius })
+        Ok(Prepared { motion, slices: None, radius: self.radius })
     }
 }
 
@@ -133,6 +140,33 @@ impl Prepared<'_> {
             PreparedMotion::ConstantVelocity(cv) => cv.enclose(t0),
             PreparedMotion::Waypoints(w) => w.enclose(t0, t1),
             PreparedMotion::Reach(r) => r.enclose(t0, t1),
+        }
+    }
+
+    /// Computes the cached slices for tests over `[0, horizon]` (the horizon of `prepare`).
+    pub fn cache_slices(&mut self, horizon: Real) {
+        let mut slices = [Affine::fixed(IBox3::ZERO); CACHED_SLICES];
+        let mut bounds = [(0.0, horizon); CACHED_SLICES];
+        for i in 0..CACHED_SLICES {
+            let (t0, t1) = bounds[i];
+            slices[i] = self.enclose(t0, t1);
+            // The same midpoint as the time bisection, so cached and computed slices agree.
+            let m = 0.5 * (t0 + t1);
+            if 2 * i + 2 < CACHED_SLICES {
+                bounds[2 * i + 1] = (t0, m);
+                bounds[2 * i + 2] = (m, t1);
+            }
+        }
+        self.slices = Some(slices);
+    }
+
+    /// Positions over dyadic slice `node` of the horizon (heap order), which spans
+    /// `[t0, t1]`: cached for the first depths.
+    #[inline]
+    pub fn enclose_slice(&self, node: usize, t0: Real, t1: Real) -> Affine {
+        match &self.slices {
+            Some(cached) if node < CACHED_SLICES => cached[node],
+            _ => self.enclose(t0, t1),
         }
     }
 
