@@ -49,7 +49,11 @@ pub fn decide_with<'s>(
     for (slot, s) in buffers.prepared.iter_mut().zip(secondaries) {
         let reach = (agent.radius + s.radius + config.margin) * 1.000001;
         let far = s.coarse_bounds(config.horizon).is_some_and(|b| (primary_reach - b).norm2_lower() > reach * reach);
-        *slot = if far { None } else { Some(s.prepare(config.horizon)?) };
+        if far {
+            *slot = None;
+        } else {
+            s.prepare_into(config.horizon, slot)?;
+        }
     }
     let u = agent.admissible(config.dt)?;
     let mut problem = Problem::new(agent, config, &buffers.prepared[..n]);

@@ -35,7 +35,14 @@ impl Cooperative {
 
     /// Reachable sets up to `horizon`.
     pub fn reach(&self, horizon: Real) -> Result<Reach, Error> {
-        let Some(c) = self.shared else { return self.mover.reach(horizon) };
+        let mut r = Reach::EMPTY;
+        self.reach_into(horizon, &mut r)?;
+        Ok(r)
+    }
+
+    /// As [`Cooperative::reach`], into `out`.
+    pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
+        let Some(c) = self.shared else { return self.mover.reach_into(horizon, out) };
         let steps = step_count(horizon, self.mover.dt)?;
         let shared_velocity = CommandBox::point(c).velocity_enclosure();
         // From step 1 on it is random again, from the speed and heading it committed to.
@@ -44,6 +51,7 @@ impl Cooperative {
         after.state.yaw = Interval::point(c.yaw);
         after.state.pitch = Interval::point(c.pitch);
         let velocity = |k: usize| if k == 0 { shared_velocity } else { after.velocity_box(k - 1) };
-        Ok(Reach::build(self.mover.state.position, self.mover.dt, steps, velocity))
+        out.fill(self.mover.state.position, self.mover.dt, steps, velocity);
+        Ok(())
     }
 }

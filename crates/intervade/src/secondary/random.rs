@@ -90,8 +90,16 @@ impl RandomMover {
 
     /// Reachable sets up to `horizon` (error if it needs more than [`MAX_STEPS`] steps).
     pub fn reach(&self, horizon: Real) -> Result<Reach, Error> {
+        let mut r = Reach::EMPTY;
+        self.reach_into(horizon, &mut r)?;
+        Ok(r)
+    }
+
+    /// As [`RandomMover::reach`], into `out`.
+    pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let steps = step_count(horizon, self.dt)?;
-        Ok(Reach::build(self.state.position, self.dt, steps, |k| self.velocity_box(k)))
+        out.fill(self.state.position, self.dt, steps, |k| self.velocity_box(k));
+        Ok(())
     }
 }
 
@@ -118,17 +126,21 @@ fn clip(i: Interval, lo: Real, hi: Real) -> Interval {
 }
 
 impl Reach {
+    /// No step yet: to be filled.
+    pub const EMPTY: Reach =
+        Reach { start: [IBox3::ZERO; MAX_STEPS], velocity: [IBox3::ZERO; MAX_STEPS], steps: 1, dt: 1.0 };
+
     /// Reachable sets from `start` with velocity box `velocity(k)` during step `k`.
-    pub(crate) fn build(start: IBox3, dt: Real, steps: usize, velocity: impl Fn(usize) -> IBox3) -> Self {
-        let mut r = Reach { start: [start; MAX_STEPS], velocity: [IBox3::ZERO; MAX_STEPS], steps, dt };
+    pub(crate) fn fill(&mut self, start: IBox3, dt: Real, steps: usize, velocity: impl Fn(usize) -> IBox3) {
+        (self.steps, self.dt) = (steps, dt);
+        self.start[0] = start;
         let step = Interval::point(dt);
         for k in 0..steps {
-            r.velocity[k] = velocity(k);
+            self.velocity[k] = velocity(k);
             if k + 1 < steps {
-                r.start[k + 1] = r.start[k] + r.velocity[k].mul_interval(step);
+                self.start[k + 1] = self.start[k] + self.velocity[k].mul_interval(step);
             }
         }
-        r
     }
 
     /// Positions over `[t0, t1]`: the affine form of step `k` if the slice lies in one step,

@@ -120,14 +120,29 @@ impl<'a> Secondary<'a> {
 
     /// Precomputes what every test over `[0, horizon]` needs.
     pub fn prepare(&self, horizon: Real) -> Result<Prepared<'a>, Error> {
+        let mut slot = None;
+        self.prepare_into(horizon, &mut slot)?;
+        Ok(slot.unwrap_or_else(|| unreachable!("prepare_into fills the slot on success")))
+    }
+
+    /// As [`Secondary::prepare`], building in place: a prepared random mover is large and
+    /// a decision prepares one per neighbour, so the copies would cost more than the work.
+    pub fn prepare_into(&self, horizon: Real, slot: &mut Option<Prepared<'a>>) -> Result<(), Error> {
         let motion = match self.motion {
             Motion::Static(o) => PreparedMotion::Fixed(o.enclose()),
             Motion::ConstantVelocity(cv) => PreparedMotion::ConstantVelocity(cv),
             Motion::Waypoints(w) => PreparedMotion::Waypoints(w),
-            Motion::Random(r) => PreparedMotion::Reach(r.reach(horizon)?),
-            Motion::Cooperative(c) => PreparedMotion::Reach(c.reach(horizon)?),
+            Motion::Random(_) | Motion::Cooperative(_) => PreparedMotion::Reach(Reach::EMPTY),
         };
-        Ok(Prepared { motion, slices: None, radius: self.radius })
+        let p = slot.insert(Prepared { motion, slices: None, radius: self.radius });
+        if let PreparedMotion::Reach(reach) = &mut p.motion {
+            match &self.motion {
+                Motion::Random(r) => r.reach_into(horizon, reach)?,
+                Motion::Cooperative(c) => c.reach_into(horizon, reach)?,
+                _ => {}
+            }
+        }
+        Ok(())
     }
 }
 
