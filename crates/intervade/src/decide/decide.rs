@@ -63,7 +63,7 @@ pub fn decide_with<'s>(
     let ctx = CostContext { preferred: preferred.velocity(), current: current.velocity() };
     let score = |p: &Problem, c: &Command| match cost {
         Some(f) => f(c),
-        None => builtin_cost(config.strategy, &ctx, c, || p.clearance(c)),
+        None => builtin_cost(config.strategy, &ctx, c, || p.clearance(c, Real::NEG_INFINITY)),
     };
     let mut decision = Decision {
         command: target,
@@ -153,11 +153,14 @@ pub fn decide_with<'s>(
     Ok(decision)
 }
 
+/// Candidates per dimension of the fallback's search (its cost grows with the cube).
+const FALLBACK_GRID: usize = 3;
+
 /// The candidate of greatest clearance lower bound (the fallback).
 fn most_clear(problem: &Problem, u: &CommandBox, target: &Command, current: &Command, grid: usize) -> Command {
     let mut best = (Real::NEG_INFINITY, Command::new(u.speed.lo, current.yaw, current.pitch));
-    for_each_box_candidate(u, target, current, &[], grid, |c| {
-        let clearance = problem.clearance(&c);
+    for_each_box_candidate(u, target, current, &[], grid.min(FALLBACK_GRID), |c| {
+        let clearance = problem.clearance(&c, best.0);
         if clearance > best.0 {
             best = (clearance, c);
         }

@@ -8,7 +8,7 @@ use crate::real::Real;
 use crate::secondary::Prepared;
 
 /// Slices used to bound the clearance of one candidate command.
-const CLEARANCE_SLICES: usize = 8;
+const CLEARANCE_SLICES: usize = 4;
 
 /// The primary against its prepared secondaries, counting the tests it runs.
 pub(crate) struct Problem<'a, 's> {
@@ -99,14 +99,17 @@ impl<'a, 's> Problem<'a, 's> {
         all
     }
 
-    /// Lower bound of the smallest clearance of command `c` over all secondaries (m).
-    pub(crate) fn clearance(&self, c: &Command) -> Real {
+    /// Lower bound of the smallest clearance of command `c` over all secondaries (m); stops
+    /// early, returning a value `<= floor`, once it is known not to exceed `floor`.
+    pub(crate) fn clearance(&self, c: &Command, floor: Real) -> Real {
         let motion = PrimaryMotion { position: self.position, velocity: CommandBox::point(*c).velocity_enclosure() };
-        let horizon = self.horizon;
-        self.secondaries
-            .iter()
-            .flatten()
-            .map(|s| clearance_motion_secondary(&motion, s, self.reach(s), horizon, CLEARANCE_SLICES))
-            .fold(Real::INFINITY, Real::min)
+        let mut least = Real::INFINITY;
+        for s in self.secondaries.iter().flatten() {
+            least = least.min(clearance_motion_secondary(&motion, s, self.reach(s), self.horizon, CLEARANCE_SLICES));
+            if least <= floor {
+                break;
+            }
+        }
+        least
     }
 }
