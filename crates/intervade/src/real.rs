@@ -47,3 +47,10 @@ pub fn atan2(y: Real, x: Real) -> Real {
 pub fn floor(x: Real) -> Real {
     libm::floor(x)
 }
+
+/// `x` limited to `[lo, hi]` (`lo <= hi`). Unlike `f64::clamp` it never panics, so no float
+/// formatting is linked into embedded builds; a NaN `x` gives `lo`.
+#[inline]
+pub fn clamp(x: Real, lo: Real, hi: Real) -> Real {
+    x.max(lo).min(hi)
+}

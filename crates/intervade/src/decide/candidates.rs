@@ -38,7 +38,7 @@ pub(crate) fn for_each_box_candidate(
             let side = j.get(d);
             // Just outside each face, kept inside U.
             for x in [side.lo.next_down(), side.hi.next_up()] {
-                let x = x.clamp(u.get(d).lo, u.get(d).hi);
+                let x = crate::real::clamp(x, u.get(d).lo, u.get(d).hi);
                 f(with_dim(target, d, x));
             }
         }
@@ -70,7 +70,7 @@ fn lattice(i: Interval, n: usize) -> ([Real; 16], usize) {
     }
     let n = n.min(16);
     for (k, p) in pts.iter_mut().enumerate().take(n) {
-        *p = (i.lo + (i.hi - i.lo) * (k as Real / (n - 1) as Real)).clamp(i.lo, i.hi);
+        *p = crate::real::clamp(i.lo + (i.hi - i.lo) * (k as Real / (n - 1) as Real), i.lo, i.hi);
     }
     (pts, n)
 }

@@ -23,14 +23,14 @@ pub struct Interval {
 /// `f64::next_down`, and at most two ulps wide.
 #[inline]
 pub(crate) fn down(x: Real) -> Real {
-    let x = x.clamp(Real::NEG_INFINITY, Real::MAX); // +∞ (overflow) would give ∞ - ∞ = NaN: start from MAX.
+    let x = if x > Real::MAX { Real::MAX } else { x }; // +∞ (overflow) would give ∞ - ∞ = NaN: start from MAX; NaN stays NaN.
     x - (x.abs() * Real::EPSILON + Real::MIN_POSITIVE)
 }
 
 /// A value `>=` `next_up(x)` (see [`down`]).
 #[inline]
 pub(crate) fn up(x: Real) -> Real {
-    let x = x.clamp(Real::MIN, Real::INFINITY); // -∞ (overflow) would give -∞ + ∞ = NaN: start from -MAX.
+    let x = if x < Real::MIN { Real::MIN } else { x }; // -∞ (overflow) would give -∞ + ∞ = NaN: start from -MAX; NaN stays NaN.
     x + (x.abs() * Real::EPSILON + Real::MIN_POSITIVE)
 }
 
@@ -78,7 +78,7 @@ impl Interval {
     #[inline]
     pub fn mid(self) -> Real {
         let m = 0.5 * self.lo + 0.5 * self.hi;
-        m.clamp(self.lo, self.hi)
+        crate::real::clamp(m, self.lo, self.hi)
     }
 
     /// Whether `x` lies in the interval.

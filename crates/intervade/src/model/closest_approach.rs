@@ -8,6 +8,6 @@ use crate::real::Real;
 pub fn min_distance_linear(dp: Vec3, dv: Vec3, duration: Real) -> Real {
     let a = dv.dot(dv);
     // d/dt |dp + t dv|² = 0 at t* = -dp·dv / |dv|²; clamp to the interval.
-    let t = if a > 0.0 { (-dp.dot(dv) / a).clamp(0.0, duration) } else { 0.0 };
+    let t = if a > 0.0 { crate::real::clamp(-dp.dot(dv) / a, 0.0, duration) } else { 0.0 };
     (dp + dv * t).norm()
 }

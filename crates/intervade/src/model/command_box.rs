@@ -117,9 +117,9 @@ impl CommandBox {
     /// The command of the box closest to `c`, dimension by dimension.
     pub fn clamp(&self, c: &Command) -> Command {
         Command::new(
-            c.speed.clamp(self.speed.lo, self.speed.hi),
-            self.unwrap_yaw(c.yaw).clamp(self.yaw.lo, self.yaw.hi),
-            c.pitch.clamp(self.pitch.lo, self.pitch.hi),
+            crate::real::clamp(c.speed, self.speed.lo, self.speed.hi),
+            crate::real::clamp(self.unwrap_yaw(c.yaw), self.yaw.lo, self.yaw.hi),
+            crate::real::clamp(c.pitch, self.pitch.lo, self.pitch.hi),
         )
     }
 

@@ -7,6 +7,7 @@ use core::ops::{Add, Mul, Sub};
 /// A point or vector in metres (or metres per second).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
 pub struct Vec3 {
     /// x (east / forward).
     pub x: Real,

@@ -27,6 +27,7 @@ impl ConstantVelocity {
 /// One timed waypoint: where the mover is at time `t` (s, from now).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[repr(C)]
 pub struct Waypoint {
     /// Time from now (s).
     pub t: Real,

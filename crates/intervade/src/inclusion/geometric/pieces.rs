@@ -68,7 +68,7 @@ pub(super) fn intersects_segment_arc(s: &Segment, a: &Arc) -> bool {
         [0.0, 0.0]
     };
     roots.iter().any(|&t| {
-        let p = s.start + step * t.clamp(0.0, 1.0);
+        let p = s.start + step * crate::real::clamp(t, 0.0, 1.0);
         ((p - a.center).norm() - a.radius).abs() <= LENGTH_TOLERANCE && a.holds(p)
     })
 }
@@ -95,7 +95,7 @@ pub(super) fn distance_point_segment(p: Point2, s: &Segment) -> Real {
     let step = s.end - s.start;
     let q = step.dot(step);
     // Foot of the perpendicular at t = (p − start)·step / |step|², clamped to the segment.
-    let t = if q > 0.0 { ((p - s.start).dot(step) / q).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if q > 0.0 { crate::real::clamp((p - s.start).dot(step) / q, 0.0, 1.0) } else { 0.0 };
     (p - (s.start + step * t)).norm()
 }
 
