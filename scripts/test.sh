@@ -17,3 +17,6 @@ fi
 
 # Release mode: the soundness property tests check 10^5 samples and are slow unoptimised.
 cargo test --workspace --release
+# The C ABI: header current, C and C++ examples built with -Werror and run, the
+# allocation-free Cortex-M4F probe.
+bash scripts/test-c.sh
