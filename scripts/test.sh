@@ -20,3 +20,5 @@ cargo test --workspace --release
 # The C ABI: header current, C and C++ examples built with -Werror and run, the
 # allocation-free Cortex-M4F probe.
 bash scripts/test-c.sh
+# The Python package: built into a venv with pip (maturin), then its pytest suite.
+bash scripts/test-python.sh

@@ -44,7 +44,10 @@ pub fn decide_with<'s>(
         return Err(Error::new("secondaries", "more secondaries than the buffers' capacity"));
     }
     // Broad phase: a secondary whose coarse bounds stay out of the primary's reach over the
-    // horizon is free of every command and is not prepared (its slot stays `None`).
+    // horizon is free of every command and is not prepared (its slot stays `None`). The
+    // factor 1.000001 (1 + 2^-20 = 1 + 8ε in `f32`) exceeds the relative error of the
+    // products and sums below (at most 7 roundings of ε/2 for the squared reach) in both
+    // precisions.
     let primary_reach = IBox3::centered(agent.state.position, agent.limits.speed_max * config.horizon * 1.000001);
     for (slot, s) in buffers.prepared.iter_mut().zip(secondaries) {
         let reach = (agent.radius + s.radius + config.margin) * 1.000001;

@@ -2,7 +2,11 @@
 
 use super::Strategy;
 use crate::model::{Command, Vec3};
-use crate::real::Real;
+use crate::real::{per_precision, Real};
+
+/// Weight of the goal distance in [`Strategy::Fastest`]: small, so that speed comes first,
+/// yet not lost in the rounding of `-speed` (ulp 2.2e-16 at 1 m/s in `f64`, 1.2e-7 in `f32`).
+const TIE_BREAK: Real = per_precision(1e-9, 1e-5);
 
 /// What the built-in costs compare against.
 pub(crate) struct CostContext {
@@ -25,7 +29,7 @@ pub(crate) fn builtin_cost(
     match strategy {
         Strategy::GoalDirected => to(ctx.preferred),
         // Speed first; the goal distance only breaks near-ties.
-        Strategy::Fastest => -c.speed + 1e-9 * to(ctx.preferred),
+        Strategy::Fastest => -c.speed + TIE_BREAK * to(ctx.preferred),
         Strategy::LeastChange => to(ctx.current),
         Strategy::MostClearance => -clearance(),
     }

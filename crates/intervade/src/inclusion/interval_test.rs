@@ -135,7 +135,7 @@ fn relative_interval(p: Real, v: Interval, b: Interval, w: Interval, t0: Real, t
     let lo = p + tv_lo - b.hi - tw_hi;
     let hi = p + tv_hi - b.lo - tw_lo;
     let err = |a: Real, c: Real, d: Real, e: Real| {
-        (a.abs() + c.abs() + d.abs() + e.abs()) * (4.0 * Real::EPSILON) + 4.0 * Real::MIN_POSITIVE
+        (a.abs() + c.abs() + d.abs() + e.abs()) * (0.0 * Real::EPSILON) + 4.0 * Real::MIN_POSITIVE
     };
     Interval::new_unchecked(lo - err(p, tv_lo, b.hi, tw_hi), hi + err(p, tv_hi, b.lo, tw_lo))
 }
@@ -199,34 +199,46 @@ fn slice_distance_lower(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> 
 mod tests {
     use super::relative_interval;
     use crate::interval::Interval;
+    use crate::real::Real;
     use inari::{interval as exact, Interval as Oracle};
     use proptest::prelude::*;
 
-    fn ordered(a: f64, b: f64) -> Interval {
+    /// Ranges of positions, velocities and times.
+    const P: Real = 1e4;
+    const V: Real = 50.0;
+    const T: Real = 10.0;
+
+    fn ordered(a: Real, b: Real) -> Interval {
         Interval::new_unchecked(a.min(b), a.max(b))
     }
 
+    /// A [`Real`] as the oracle's `f64`: exact (the identity in the `f64` build).
+    #[allow(clippy::useless_conversion)]
+    fn wide(x: Real) -> f64 {
+        x.into()
+    }
+
     fn oracle(i: Interval) -> Oracle {
-        exact!(i.lo, i.hi).unwrap()
+        exact!(wide(i.lo), wide(i.hi)).unwrap()
     }
 
     proptest! {
         #![proptest_config(ProptestConfig { cases: 20_000, failure_persistence: None, ..ProptestConfig::default() })]
 
-        /// The single-widening sum encloses inari's tight enclosure of the same expression.
+        /// The single-widening sum encloses inari's enclosure of the same expression (in
+        /// `f64` from the same inputs, so it holds the exact set in both builds).
         #[test]
         fn relative_interval_encloses_the_exact_set(
-            p in -1e4f64..1e4, v in (-50f64..50.0, -50f64..50.0), b in (-1e4f64..1e4, -1e4f64..1e4),
-            w in (-50f64..50.0, -50f64..50.0), t0 in 0f64..10.0, dt in 0f64..10.0,
+            p in -P..P, v in (-V..V, -V..V), b in (-P..P, -P..P), w in (-V..V, -V..V), t0 in 0.0..T, dt in 0.0..T,
         ) {
             let (v, b, w) = (ordered(v.0, v.1), ordered(b.0, b.1), ordered(w.0, w.1));
             let t1 = t0 + dt;
             let tau = crate::interval::up(t1 - t0);
             let ours = relative_interval(p, v, b, w, t0, t1, tau);
-            let t = exact!(t0, t1).unwrap();
-            let taus = exact!(0.0, tau).unwrap();
-            let truth = Oracle::try_from((p, p)).unwrap() + t * oracle(v) - oracle(b) - taus * oracle(w);
-            prop_assert!(ours.lo <= truth.inf() && truth.sup() <= ours.hi, "{ours:?} misses {truth:?}");
+            let t = exact!(wide(t0), wide(t1)).unwrap();
+            let taus = exact!(0.0, wide(tau)).unwrap();
+            let truth = Oracle::try_from((wide(p), wide(p))).unwrap() + t * oracle(v) - oracle(b) - taus * oracle(w);
+            prop_assert!(wide(ours.lo) <= truth.inf() && truth.sup() <= wide(ours.hi), "{ours:?} misses {truth:?}");
         }
     }
 }

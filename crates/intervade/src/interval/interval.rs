@@ -18,9 +18,9 @@ pub struct Interval {
     pub hi: Real,
 }
 
-/// A value `<=` `next_down(x)`: `|x|·2^-52 >= ulp(x)` (and `MIN_POSITIVE` covers zero and
-/// subnormals), so the subtraction moves at least one ulp down. Branch-free, unlike
-/// `f64::next_down`, and at most two ulps wide.
+/// A value `<=` `next_down(x)`: `|x|·ε >= ulp(x)` (`ε = Real::EPSILON`: 2^-52 in `f64`,
+/// 2^-23 in `f32`; `MIN_POSITIVE` covers zero and subnormals), so the subtraction moves at
+/// least one ulp down. Branch-free, unlike `next_down`, and at most two ulps wide.
 #[inline]
 pub(crate) fn down(x: Real) -> Real {
     let x = if x > Real::MAX { Real::MAX } else { x }; // +∞ (overflow) would give ∞ - ∞ = NaN: start from MAX; NaN stays NaN.

@@ -1,12 +1,21 @@
 //! Interval sine and cosine with quadrant handling.
 //!
 //! `libm`'s `sincos` (musl's kernels, as its `sin` and `cos`) is within one ulp of the exact
-//! values; two steps outward therefore enclose them. Extremes inside the interval are found
-//! from the critical points `kπ/2`; when float error makes a critical point's membership
-//! uncertain it is counted in, which only widens the result (still an enclosure).
+//! values; two steps outward therefore enclose them. The same holds for the `f32` build's
+//! `sincosf`: musl evaluates it in double precision (argument reduction with 25 + 53 bits of
+//! π/2, kernels within 2^-34 of sin and cos) and rounds once to `f32`, so its error is below
+//! 0.501 ulp (`docs/intervals.md`, measured over every `f32` of magnitude below 2^23).
+//! Extremes inside the interval are found from the critical points `kπ/2`; when float error
+//! makes a critical point's membership uncertain it is counted in, which only widens the
+//! result (still an enclosure).
 
 use super::Interval;
 use crate::real::{floor, sincos, Real, FRAC_PI_2, TAU};
+
+/// Slack of the critical-point search, relative to `1 + max |x|`: `1e-12` in `f64`, the same
+/// multiple (about 4504) of `Real::EPSILON` in `f32`, about `5.4e-4`. The index computation
+/// below errs by a few `ε·|x|` (`FRAC_PI_2` is within `ε/2` of π/2, two roundings), far less.
+const CRITICAL_SLACK: Real = 4503.599627370496 * Real::EPSILON;
 
 #[inline]
 fn down2(x: Real) -> Real {
@@ -42,8 +51,9 @@ impl Interval {
         // Every extreme of sin and cos is at a multiple k·π/2: cos max (k ≡ 0 mod 4), sin max
         // (1), cos min (2), sin min (3). The multiples inside are those with index in
         // (q_lo, q_hi]; the slack counts in any that float error leaves in doubt.
-        let slack = 1e-12 * (1.0 + self.lo.abs().max(self.hi.abs()));
-        // Width < 2π and |x| far below 2^53·π/2 in any use: the indices fit an i64 exactly.
+        let slack = CRITICAL_SLACK * (1.0 + self.lo.abs().max(self.hi.abs()));
+        // Width < 2π here, so |x| < 2^(MANTISSA_DIGITS + 3) (wider ulps would make any
+        // non-point interval at least 2π wide): the indices fit an i64 exactly.
         let q_lo = floor((self.lo - slack) / FRAC_PI_2) as i64;
         let q_hi = floor((self.hi + slack) / FRAC_PI_2) as i64;
         let has = |r: i64| {

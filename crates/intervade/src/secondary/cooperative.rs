@@ -6,7 +6,7 @@
 //! neighbour that has not decided yet is treated as random. Both cases are sound: the
 //! protocol only sharpens what a later decider knows.
 
-use super::random::{step_count, Reach};
+use super::random::{step_count, Reach, Span};
 use super::RandomMover;
 use crate::error::Error;
 use crate::interval::Interval;
@@ -44,6 +44,9 @@ impl Cooperative {
     pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let Some(c) = self.shared else { return self.mover.reach_into(horizon, out) };
         let steps = step_count(horizon, self.mover.dt)?;
+        // After step 0 it moves within its limits; the shared speed bounds step 0.
+        let speed_max = self.mover.limits.speed_max.max(c.speed);
+        let span = Span { dt: self.mover.dt, steps, horizon, speed_max };
         let shared_velocity = CommandBox::point(c).velocity_enclosure();
         // From step 1 on it is random again, from the speed and heading it committed to.
         let mut after = self.mover;
@@ -51,7 +54,7 @@ impl Cooperative {
         after.state.yaw = Interval::point(c.yaw);
         after.state.pitch = Interval::point(c.pitch);
         let velocity = |k: usize| if k == 0 { shared_velocity } else { after.velocity_box(k - 1) };
-        out.fill(self.mover.state.position, self.mover.dt, steps, velocity);
+        out.fill(self.mover.state.position, span, velocity);
         Ok(())
     }
 }

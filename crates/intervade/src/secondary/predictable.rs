@@ -90,26 +90,52 @@ impl<'a> Waypoints<'a> {
                 // Segment velocity; the division's rounding is covered by interval arithmetic.
                 let (a, b) = (p[i - 1], p[i]);
                 let dt = Interval::point(b.t) - Interval::point(a.t);
+                let Some(inv) = Interval::point(1.0).checked_div(dt) else {
+                    // A segment too short for its duration's enclosure to exclude 0: the
+                    // positions still lie on it, between its ends.
+                    return Affine::fixed(self.around(IBox3::point(a.position)).hull(self.around(IBox3::point(b.position))));
+                };
                 let d = IBox3::point(b.position) - IBox3::point(a.position);
-                let inv = Interval::point(1.0).checked_div(dt).unwrap_or(Interval::point(0.0));
                 d.mul_interval(inv)
             };
-            let base = self.around(self.position_at(t0));
+            let base = self.around(self.path_box(t0));
             return Affine { base, rate };
         }
-        let mut hull = self.around(self.position_at(t0)).hull(self.around(self.position_at(t1)));
+        let mut hull = self.around(self.path_box(t0)).hull(self.around(self.path_box(t1)));
         for w in &p[i..] {
             if w.t >= t1 {
                 break;
             }
-            hull = hull.hull(self.around(w.position));
+            hull = hull.hull(self.around(IBox3::point(w.position)));
         }
         Affine::fixed(hull)
     }
 
-    /// The tolerance box around a point estimate, widened for the estimate's own rounding.
-    fn around(&self, q: Vec3) -> IBox3 {
-        let slack = 1e-12 * (1.0 + q.x.abs().max(q.y.abs()).max(q.z.abs()));
-        IBox3::centered(q, self.tolerance + slack)
+    /// Enclosure of the path's point at time `t`: [`Waypoints::position_at`] in interval
+    /// arithmetic, so its rounding is covered whatever the magnitudes of times and positions.
+    fn path_box(&self, t: Real) -> IBox3 {
+        let p = self.points;
+        let i = p.partition_point(|w| w.t <= t);
+        if i == 0 {
+            return IBox3::point(p[0].position);
+        }
+        if i == p.len() {
+            return IBox3::point(p[i - 1].position);
+        }
+        let (a, b) = (p[i - 1], p[i]);
+        // The fraction of the segment, (t − a.t) / (b.t − a.t), lies in [0, 1] exactly.
+        let unit = Interval::new_unchecked(0.0, 1.0);
+        let fraction = (Interval::point(t) - Interval::point(a.t))
+            .checked_div(Interval::point(b.t) - Interval::point(a.t))
+            .and_then(|f| f.intersect(unit))
+            .unwrap_or(unit);
+        let (from, to) = (IBox3::point(a.position), IBox3::point(b.position));
+        from + (to - from).mul_interval(fraction)
+    }
+
+    /// The tolerance box around an enclosure of a path point.
+    fn around(&self, b: IBox3) -> IBox3 {
+        let off = Interval::new_unchecked(-self.tolerance, self.tolerance);
+        b + IBox3::new(off, off, off)
     }
 }

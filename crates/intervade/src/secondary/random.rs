@@ -7,9 +7,9 @@
 
 use super::Affine;
 use crate::error::{positive, Error};
-use crate::interval::{IBox3, Interval};
-use crate::model::{validate_interval, Limits};
-use crate::real::{Real, FRAC_PI_2};
+use crate::interval::{down, up, IBox3, Interval};
+use crate::model::{validate_interval, Limits, Vec3};
+use crate::real::{floor, fma, Real, FRAC_PI_2};
 
 /// Most steps of growth kept for one horizon (horizon `<= MAX_STEPS · dt`).
 pub const MAX_STEPS: usize = 8;
@@ -66,6 +66,8 @@ pub struct Reach {
     velocity: [IBox3; MAX_STEPS],
     steps: usize,
     dt: Real,
+    /// Widening (m, per axis) of the enclosures that reach past `steps·dt`, or 0 (see `fill`).
+    sliver: Real,
 }
 
 impl RandomMover {
@@ -79,9 +81,14 @@ impl RandomMover {
 
     /// Velocity box during step `k`, `k + 1` steps of change away from the sensed state.
     pub fn velocity_box(&self, k: usize) -> IBox3 {
-        let n = (k + 1) as Real * self.dt;
+        // Upper bounds of (k + 1)·dt and of rate·(k + 1)·dt (rates are >= 0), so every grown
+        // interval holds the exact one.
+        let n = up((k + 1) as Real * self.dt);
         let l = &self.limits;
-        let grow = |i: Interval, r: Real| Interval::new_unchecked((i.lo - r * n).next_down(), (i.hi + r * n).next_up());
+        let grow = |i: Interval, r: Real| {
+            let change = up(r * n);
+            Interval::new_unchecked(down(i.lo - change), up(i.hi + change))
+        };
         let speed = clip(grow(self.state.speed, l.accel_max), l.speed_min, l.speed_max);
         let yaw = grow(self.state.yaw, l.yaw_rate_max);
         let pitch = clip(grow(self.state.pitch, l.pitch_rate_max), -l.pitch_max, l.pitch_max);
@@ -98,15 +105,17 @@ impl RandomMover {
     /// As [`RandomMover::reach`], into `out`.
     pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let steps = step_count(horizon, self.dt)?;
-        out.fill(self.state.position, self.dt, steps, |k| self.velocity_box(k));
+        let span = Span { dt: self.dt, steps, horizon, speed_max: self.limits.speed_max };
+        out.fill(self.state.position, span, |k| self.velocity_box(k));
         Ok(())
     }
 }
 
-/// Number of steps of length `dt` that cover `[0, horizon]`.
+/// Number of steps of length `dt` that cover `[0, horizon]`, up to rounding: `steps·dt`
+/// rounded is `>= horizon`, which may leave a sliver of the horizon past the exact `steps·dt`
+/// (`Reach::fill` covers it).
 pub(crate) fn step_count(horizon: Real, dt: Real) -> Result<usize, Error> {
-    // ceil(horizon / dt), rounded so that steps · dt >= horizon.
-    let mut steps = crate::real::floor(horizon / dt) as usize;
+    let mut steps = floor(horizon / dt) as usize;
     if (steps as Real) * dt < horizon {
         steps += 1;
     }
@@ -114,6 +123,16 @@ pub(crate) fn step_count(horizon: Real, dt: Real) -> Result<usize, Error> {
         return Err(Error::new("horizon", "spans more than MAX_STEPS (8) steps of the secondary's dt"));
     }
     Ok(steps.max(1))
+}
+
+/// The time span of a reach: `steps` steps of `dt` covering `[0, horizon]` (up to a rounding
+/// sliver), and the mover's speed limit, which bounds its velocity in that sliver.
+#[derive(Clone, Copy)]
+pub(crate) struct Span {
+    pub(crate) dt: Real,
+    pub(crate) steps: usize,
+    pub(crate) horizon: Real,
+    pub(crate) speed_max: Real,
 }
 
 /// Clip an interval to `[lo, hi]`; if it lies outside, keep the nearest bound (the mover
@@ -128,10 +147,11 @@ fn clip(i: Interval, lo: Real, hi: Real) -> Interval {
 impl Reach {
     /// No step yet: to be filled.
     pub const EMPTY: Reach =
-        Reach { start: [IBox3::ZERO; MAX_STEPS], velocity: [IBox3::ZERO; MAX_STEPS], steps: 1, dt: 1.0 };
+        Reach { start: [IBox3::ZERO; MAX_STEPS], velocity: [IBox3::ZERO; MAX_STEPS], steps: 1, dt: 1.0, sliver: 0.0 };
 
     /// Reachable sets from `start` with velocity box `velocity(k)` during step `k`.
-    pub(crate) fn fill(&mut self, start: IBox3, dt: Real, steps: usize, velocity: impl Fn(usize) -> IBox3) {
+    pub(crate) fn fill(&mut self, start: IBox3, span: Span, velocity: impl Fn(usize) -> IBox3) {
+        let Span { dt, steps, horizon, speed_max } = span;
         (self.steps, self.dt) = (steps, dt);
         self.start[0] = start;
         let step = Interval::point(dt);
@@ -141,21 +161,41 @@ impl Reach {
                 self.start[k + 1] = self.start[k] + self.velocity[k].mul_interval(step);
             }
         }
+        // Rounding may leave a sliver `horizon − steps·dt > 0` (exact sign: one rounding) in
+        // which the mover is already in step `steps`, its velocity bounded only by its speed
+        // limit. Extrapolating the last step over it errs by at most sliver·(speed_max + |w|)
+        // per axis (w in the last velocity box), which widens the enclosures that reach it.
+        let excess = fma(-(steps as Real), dt, horizon);
+        self.sliver = if excess > 0.0 {
+            let w = self.velocity[steps - 1];
+            up(up(excess) * up(speed_max + w.x.mag().max(w.y.mag()).max(w.z.mag())))
+        } else {
+            0.0
+        };
     }
 
     /// Positions over `[t0, t1]`: the affine form of step `k` if the slice lies in one step,
     /// else the hull of the steps it spans.
     pub fn enclose(&self, t0: Real, t1: Real) -> Affine {
-        let k0 = self.step_of(t0);
-        let k1 = self.step_of(t1.next_down().max(t0));
-        let within = |k: usize, t: Real| {
-            // Offset into step k; the last step extends to the end of the horizon.
-            let tau = Interval::point(t) - Interval::point(k as Real * self.dt);
-            Interval::new_unchecked(tau.lo.max(0.0), tau.hi.max(0.0))
+        let last = self.steps - 1;
+        let k0 = self.locate(t0).0.min(last);
+        // The step of the times just below t1: the one before t1's if t1 starts a step.
+        let k1 = match self.locate(t1) {
+            (k, true) if k > 0 => k - 1,
+            (k, _) => k,
         };
+        let k1 = k1.min(last).max(k0);
+        let within = |k: usize, t: Real| {
+            // Offset t − k·dt into step k, >= 0 in exact arithmetic (k is t's step, or the last
+            // one before it); both roundings covered.
+            let start = k as Real * self.dt;
+            Interval::new_unchecked(down(t - up(start)).max(0.0), up(t - down(start)).max(0.0))
+        };
+        let sliver = if k1 == last { self.sliver } else { 0.0 };
+        let widen = |b: IBox3| if sliver > 0.0 { b + IBox3::centered(Vec3::ZERO, sliver) } else { b };
         if k0 == k1 {
             let base = self.start[k0] + self.velocity[k0].mul_interval(within(k0, t0));
-            return Affine { base, rate: self.velocity[k0] };
+            return Affine { base: widen(base), rate: self.velocity[k0] };
         }
         let mut hull = self.start[k0] + self.velocity[k0].mul_interval(within(k0, t0));
         for k in k0..=k1 {
@@ -163,11 +203,32 @@ impl Reach {
             let tau = Interval::new_unchecked(0.0, tau_end.hi);
             hull = hull.hull(self.start[k] + self.velocity[k].mul_interval(tau));
         }
-        Affine::fixed(hull)
+        Affine::fixed(widen(hull))
     }
 
-    fn step_of(&self, t: Real) -> usize {
-        // Truncation is floor for t >= 0; negative and NaN casts saturate to 0.
-        ((t / self.dt) as usize).min(self.steps - 1)
+    /// The step `k` holding time `t >= 0` in exact arithmetic, `k·dt <= t < (k + 1)·dt`
+    /// (not capped to the last step), and whether `t = k·dt` exactly.
+    fn locate(&self, t: Real) -> (usize, bool) {
+        let dt = self.dt;
+        let q = t / dt;
+        // Truncation is floor for q >= 0; a negative or NaN q saturates to 0.
+        let k = q as usize;
+        let kf = k as Real;
+        // q is within ε/2 (relative) of t/dt, so its floor is the exact one unless q lies that
+        // close to an integer.
+        let near = 2.0 * Real::EPSILON * q;
+        if q - kf > near && (kf + 1.0) - q > near {
+            return (k, false);
+        }
+        // Then exact comparisons decide: a fused multiply-add rounds once, so its sign is the
+        // exact sign of k·dt − t.
+        let k = if k > 0 && fma(kf, dt, -t) > 0.0 {
+            k - 1
+        } else if fma(kf + 1.0, dt, -t) <= 0.0 {
+            k.saturating_add(1)
+        } else {
+            k
+        };
+        (k, fma(k as Real, dt, -t) == 0.0)
     }
 }

@@ -1,8 +1,13 @@
 //! Random decision problems with secondaries of every type, and their true motions.
+//!
+//! Drawn in `f64` and stored in the core's types (`real`: rounded once in the `f32` build);
+//! whatever is derived from drawn values is derived from the stored ones, so the problem the
+//! core sees and the one the checker reads back are the same numbers.
 
 use super::rng::Rng;
+use super::{real, wide};
 use intervade::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
-use intervade::{Agent, AgentState, Command, CommandBox, IBox3, Interval, Limits, Motion, Secondary, Vec3};
+use intervade::{Agent, AgentState, Command, CommandBox, IBox3, Interval, Limits, Motion, Real, Secondary, Vec3};
 
 /// What kinds of secondary a problem may contain.
 #[derive(Clone, Copy)]
@@ -18,54 +23,69 @@ pub enum Truth {
     Sphere(Vec3),
     Aabb(Vec3, Vec3),
     Linear { position: IBox3, velocity: IBox3 },
-    Path { points: Vec<Waypoint>, tolerance: f64 },
+    Path { points: Vec<Waypoint>, tolerance: Real },
     Random { mover: RandomMover, shared: Option<Command> },
 }
 
 pub struct Problem {
     pub agent: Agent,
-    pub dt: f64,
-    pub horizon: f64,
-    pub truths: Vec<(Truth, f64)>,
+    pub dt: Real,
+    pub horizon: Real,
+    pub truths: Vec<(Truth, Real)>,
+}
+
+/// Uniform in `[lo, hi]`, in the core's precision.
+fn uniform(rng: &mut Rng, lo: f64, hi: f64) -> Real {
+    real(rng.uniform(lo, hi))
 }
 
 fn vec_in(rng: &mut Rng, r: f64) -> Vec3 {
-    Vec3::new(rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r))
+    Vec3::new(uniform(rng, -r, r), uniform(rng, -r, r), uniform(rng, -r, r))
 }
 
 fn box_around(rng: &mut Rng, c: Vec3, max_half: f64) -> IBox3 {
-    let h = |rng: &mut Rng| rng.uniform(0.0, max_half);
+    let h = |rng: &mut Rng| uniform(rng, 0.0, max_half);
     IBox3::new(Interval::centered(c.x, h(rng)), Interval::centered(c.y, h(rng)), Interval::centered(c.z, h(rng)))
 }
 
 fn limits(rng: &mut Rng) -> Limits {
-    let speed_max = rng.uniform(0.5, 2.5);
+    let speed_max = uniform(rng, 0.5, 2.5);
     // A third are planar (pitch fixed at 0: a degenerate command dimension).
     let planar = rng.below(3) == 0;
     Limits::new(
-        rng.uniform(0.0, 0.3 * speed_max),
+        uniform(rng, 0.0, 0.3 * wide(speed_max)),
         speed_max,
-        rng.uniform(0.5, 10.0),
-        rng.uniform(0.2, 30.0),
-        if planar { 0.0 } else { rng.uniform(0.0, 4.0) },
-        if planar { 0.0 } else { rng.uniform(0.0, 1.3) },
+        uniform(rng, 0.5, 10.0),
+        uniform(rng, 0.2, 30.0),
+        if planar { 0.0 } else { uniform(rng, 0.0, 4.0) },
+        if planar { 0.0 } else { uniform(rng, 0.0, 1.3) },
     )
     .unwrap()
 }
 
 fn state_within(rng: &mut Rng, position: Vec3, l: &Limits) -> AgentState {
-    let pitch = rng.uniform(-l.pitch_max, l.pitch_max);
-    AgentState::new(position, rng.uniform(l.speed_min, l.speed_max), rng.uniform(-3.2, 3.2), pitch).unwrap()
+    let pitch = uniform(rng, -wide(l.pitch_max), wide(l.pitch_max));
+    let speed = uniform(rng, wide(l.speed_min), wide(l.speed_max));
+    AgentState::new(position, speed, uniform(rng, -3.2, 3.2), pitch).unwrap()
 }
 
 impl Problem {
     pub fn random(rng: &mut Rng, mix: Mix) -> Problem {
+        Self::random_at(rng, mix, 0.0)
+    }
+
+    /// A random problem around a random point up to `far` (m) from the origin on each axis,
+    /// where the coordinates' rounding is coarse (in `f32`, 1 ulp is 4.9e-4 m at 5 km):
+    /// proofs must cover it. `far = 0` draws no offset (the problems of [`Problem::random`]).
+    pub fn random_at(rng: &mut Rng, mix: Mix, far: f64) -> Problem {
+        let origin = if far > 0.0 { vec_in(rng, far) } else { Vec3::ZERO };
         let l = limits(rng);
-        let agent = Agent::new(state_within(rng, Vec3::ZERO, &l), l, rng.uniform(0.05, 0.6)).unwrap();
-        let dt = rng.uniform(0.05, 0.3);
-        let horizon = dt * (1 + rng.below(3)) as f64;
+        let state = state_within(rng, origin, &l);
+        let agent = Agent::new(state, l, uniform(rng, 0.05, 0.6)).unwrap();
+        let dt = uniform(rng, 0.05, 0.3);
+        let horizon = real(wide(dt) * (1 + rng.below(3)) as f64);
         let count = 1 + rng.below(4);
-        let truths = (0..count).map(|_| random_truth(rng, mix, dt, horizon)).collect();
+        let truths = (0..count).map(|_| random_truth(rng, mix, origin, dt, horizon)).collect();
         Problem { agent, dt, horizon, truths }
     }
 
@@ -78,10 +98,11 @@ impl Problem {
     }
 }
 
-fn random_truth(rng: &mut Rng, mix: Mix, dt: f64, horizon: f64) -> (Truth, f64) {
-    let radius = rng.uniform(0.0, 0.6);
-    let dist = rng.uniform(0.3, 3.0);
-    let at = Vec3::direction(rng.uniform(-3.2, 3.2), rng.uniform(-0.6, 0.6)) * dist;
+fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real) -> (Truth, Real) {
+    let radius = uniform(rng, 0.0, 0.6);
+    let dist = uniform(rng, 0.3, 3.0);
+    let (yaw, pitch) = (uniform(rng, -3.2, 3.2), uniform(rng, -0.6, 0.6));
+    let at = origin + Vec3::direction(yaw, pitch) * dist;
     let kinds = match mix {
         Mix::All => 6,
         Mix::Exact => 3,
@@ -103,18 +124,21 @@ fn random_truth(rng: &mut Rng, mix: Mix, dt: f64, horizon: f64) -> (Truth, f64) 
         }
         3 => {
             let points = (0..3)
-                .map(|i| Waypoint { t: horizon * (i as f64) * 0.75, position: at + vec_in(rng, 0.5 * i as f64) })
+                .map(|i| Waypoint {
+                    t: real(wide(horizon) * (i as f64) * 0.75),
+                    position: at + vec_in(rng, 0.5 * i as f64),
+                })
                 .collect();
-            Truth::Path { points, tolerance: rng.uniform(0.0, 0.05) }
+            Truth::Path { points, tolerance: uniform(rng, 0.0, 0.05) }
         }
         k => {
             let l = limits(rng);
             let s = state_within(rng, at, &l);
             let state = SensedState {
                 position: box_around(rng, s.position, noise),
-                speed: Interval::centered(s.speed, rng.uniform(0.0, noise)),
-                yaw: Interval::centered(s.yaw, rng.uniform(0.0, noise)),
-                pitch: Interval::centered(s.pitch, rng.uniform(0.0, noise)),
+                speed: Interval::centered(s.speed, uniform(rng, 0.0, noise)),
+                yaw: Interval::centered(s.yaw, uniform(rng, 0.0, noise)),
+                pitch: Interval::centered(s.pitch, uniform(rng, 0.0, noise)),
             };
             let mut state = state;
             state.speed.lo = state.speed.lo.max(0.0);
@@ -123,11 +147,8 @@ fn random_truth(rng: &mut Rng, mix: Mix, dt: f64, horizon: f64) -> (Truth, f64) 
             let mover = RandomMover { state, limits: l, dt };
             let shared = (k == 5).then(|| {
                 let u = CommandBox::admissible(&s, &l, dt).unwrap();
-                Command::new(
-                    rng.uniform(u.speed.lo, u.speed.hi),
-                    rng.uniform(u.yaw.lo, u.yaw.hi),
-                    rng.uniform(u.pitch.lo, u.pitch.hi),
-                )
+                let mut within = |i: Interval| uniform(rng, wide(i.lo), wide(i.hi));
+                Command::new(within(u.speed), within(u.yaw), within(u.pitch))
             });
             Truth::Random { mover, shared }
         }

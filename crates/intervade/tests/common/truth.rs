@@ -1,38 +1,123 @@
-//! True motions consistent with a secondary's model, and exact continuous-time distances.
+//! The checker: true motions consistent with a secondary's model, and exact continuous-time
+//! distances, in `f64` and independent of the core (its own vectors, `std`'s `f64` sine and
+//! cosine). It reads the problem's stored values as `f64` (exact, see `wide`), so in the
+//! `f32` build it computes on the same inputs as the core, with `f64` error (about 1e-15 m
+//! here) far below the soundness test's 1e-9 m.
 
 use super::problem::Truth;
 use super::rng::Rng;
-use intervade::model::min_distance_linear;
-use intervade::{Command, Interval, Vec3};
+use super::wide;
+use intervade::secondary::Waypoint;
+use intervade::{Command, IBox3, Interval, Vec3};
+use std::ops::{Add, Mul, Sub};
+
+/// A point or vector of the checker, in `f64`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct P3 {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+}
+
+impl P3 {
+    pub const ZERO: P3 = P3 { x: 0.0, y: 0.0, z: 0.0 };
+
+    pub fn new(x: f64, y: f64, z: f64) -> Self {
+        P3 { x, y, z }
+    }
+
+    /// `d(yaw, pitch) = (cos p cos y, cos p sin y, sin p)`.
+    pub fn direction(yaw: f64, pitch: f64) -> Self {
+        P3::new(pitch.cos() * yaw.cos(), pitch.cos() * yaw.sin(), pitch.sin())
+    }
+
+    pub fn dot(self, o: P3) -> f64 {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    pub fn norm(self) -> f64 {
+        self.dot(self).sqrt()
+    }
+}
+
+impl Add for P3 {
+    type Output = P3;
+    fn add(self, o: P3) -> P3 {
+        P3::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl Sub for P3 {
+    type Output = P3;
+    fn sub(self, o: P3) -> P3 {
+        P3::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+impl Mul<f64> for P3 {
+    type Output = P3;
+    fn mul(self, k: f64) -> P3 {
+        P3::new(self.x * k, self.y * k, self.z * k)
+    }
+}
+
+/// A point of the core, exactly.
+pub fn p3(v: Vec3) -> P3 {
+    P3::new(wide(v.x), wide(v.y), wide(v.z))
+}
+
+/// The exact velocity of a command, `speed · d(yaw, pitch)`.
+pub fn velocity(c: &Command) -> P3 {
+    velocity_of(wide(c.speed), wide(c.yaw), wide(c.pitch))
+}
+
+fn velocity_of(speed: f64, yaw: f64, pitch: f64) -> P3 {
+    P3::direction(yaw, pitch) * speed
+}
 
 /// A straight piece of a true trajectory: position `p0` at `t0`, velocity `v` until `t1`.
 pub struct Segment {
     pub t0: f64,
     pub t1: f64,
-    pub p0: Vec3,
-    pub v: Vec3,
+    pub p0: P3,
+    pub v: P3,
 }
 
 /// One concrete way the secondary moves over the horizon.
 pub enum Sampled {
     Path(Vec<Segment>),
-    Aabb(Vec3, Vec3),
+    Aabb(P3, P3),
 }
 
 fn in_interval(rng: &mut Rng, i: Interval) -> f64 {
-    rng.range(i.lo, i.hi)
+    rng.range(wide(i.lo), wide(i.hi))
 }
 
-fn in_box(rng: &mut Rng, b: &intervade::IBox3) -> Vec3 {
-    Vec3::new(in_interval(rng, b.x), in_interval(rng, b.y), in_interval(rng, b.z))
+fn in_box(rng: &mut Rng, b: &IBox3) -> P3 {
+    P3::new(in_interval(rng, b.x), in_interval(rng, b.y), in_interval(rng, b.z))
+}
+
+/// The point at time `t` of the piecewise-linear path through `points` (staying put before
+/// the first and after the last).
+fn path_at(points: &[Waypoint], t: f64) -> P3 {
+    let i = points.partition_point(|w| wide(w.t) <= t);
+    if i == 0 {
+        return p3(points[0].position);
+    }
+    if i == points.len() {
+        return p3(points[i - 1].position);
+    }
+    let (a, b) = (&points[i - 1], &points[i]);
+    let (pa, pb) = (p3(a.position), p3(b.position));
+    pa + (pb - pa) * ((t - wide(a.t)) / (wide(b.t) - wide(a.t)))
 }
 
 impl Truth {
     /// A true motion the model admits (extremes drawn often).
     pub fn sample(&self, rng: &mut Rng, horizon: f64) -> Sampled {
         match self {
-            Truth::Sphere(c) => Sampled::Path(vec![Segment { t0: 0.0, t1: horizon, p0: *c, v: Vec3::ZERO }]),
-            Truth::Aabb(min, max) => Sampled::Aabb(*min, *max),
+            Truth::Sphere(c) => Sampled::Path(vec![Segment { t0: 0.0, t1: horizon, p0: p3(*c), v: P3::ZERO }]),
+            Truth::Aabb(min, max) => Sampled::Aabb(p3(*min), p3(*max)),
             Truth::Linear { position, velocity } => Sampled::Path(vec![Segment {
                 t0: 0.0,
                 t1: horizon,
@@ -40,15 +125,14 @@ impl Truth {
                 v: in_box(rng, velocity),
             }]),
             Truth::Path { points, tolerance } => {
-                let off = Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) * *tolerance;
-                let w = intervade::secondary::Waypoints::new(points, *tolerance).unwrap();
+                let off = P3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) * wide(*tolerance);
                 let mut cuts = vec![0.0];
-                cuts.extend(points.iter().map(|p| p.t).filter(|&t| t > 0.0 && t < horizon));
+                cuts.extend(points.iter().map(|p| wide(p.t)).filter(|&t| t > 0.0 && t < horizon));
                 cuts.push(horizon);
                 let segs = cuts
                     .windows(2)
                     .map(|c| {
-                        let (a, b) = (w.position_at(c[0]), w.position_at(c[1]));
+                        let (a, b) = (path_at(points, c[0]), path_at(points, c[1]));
                         Segment { t0: c[0], t1: c[1], p0: a + off, v: (b - a) * (1.0 / (c[1] - c[0])) }
                     })
                     .collect();
@@ -56,29 +140,35 @@ impl Truth {
             }
             Truth::Random { mover, shared } => {
                 let l = &mover.limits;
+                let (speed_min, speed_max) = (wide(l.speed_min), wide(l.speed_max));
+                let (accel_max, yaw_rate_max) = (wide(l.accel_max), wide(l.yaw_rate_max));
+                let (pitch_rate_max, pitch_max) = (wide(l.pitch_rate_max), wide(l.pitch_max));
                 let s = &mover.state;
-                let clip = |i: Interval, lo: f64, hi: f64| i.intersect(Interval::new_unchecked(lo, hi)).unwrap();
+                let clip = |i: Interval, lo: f64, hi: f64| {
+                    let (a, b) = (wide(i.lo).max(lo), wide(i.hi).min(hi));
+                    assert!(a <= b, "sensed interval outside the limits");
+                    (a, b)
+                };
                 let mut p = in_box(rng, &s.position);
-                let mut speed = in_interval(rng, clip(s.speed, l.speed_min, l.speed_max));
+                let (a, b) = clip(s.speed, speed_min, speed_max);
+                let mut speed = rng.range(a, b);
                 let mut yaw = in_interval(rng, s.yaw);
-                let mut pitch = in_interval(rng, clip(s.pitch, -l.pitch_max, l.pitch_max));
-                let dt = mover.dt;
+                let (a, b) = clip(s.pitch, -pitch_max, pitch_max);
+                let mut pitch = rng.range(a, b);
+                let dt = wide(mover.dt);
                 let mut segs = Vec::new();
                 let mut k = 0;
                 while (k as f64) * dt < horizon {
-                    let c = match (k, shared) {
-                        (0, Some(c)) => *c,
-                        _ => {
-                            speed = (speed + rng.range(-1.0, 1.0) * l.accel_max * dt).clamp(l.speed_min, l.speed_max);
-                            yaw += rng.range(-1.0, 1.0) * l.yaw_rate_max * dt;
-                            pitch =
-                                (pitch + rng.range(-1.0, 1.0) * l.pitch_rate_max * dt).clamp(-l.pitch_max, l.pitch_max);
-                            Command::new(speed, yaw, pitch)
-                        }
+                    (speed, yaw, pitch) = match (k, shared) {
+                        (0, Some(c)) => (wide(c.speed), wide(c.yaw), wide(c.pitch)),
+                        _ => (
+                            (speed + rng.range(-1.0, 1.0) * accel_max * dt).clamp(speed_min, speed_max),
+                            yaw + rng.range(-1.0, 1.0) * yaw_rate_max * dt,
+                            (pitch + rng.range(-1.0, 1.0) * pitch_rate_max * dt).clamp(-pitch_max, pitch_max),
+                        ),
                     };
-                    (speed, yaw, pitch) = (c.speed, c.yaw, c.pitch);
                     let (t0, t1) = (k as f64 * dt, ((k + 1) as f64 * dt).min(horizon));
-                    let v = c.velocity();
+                    let v = velocity_of(speed, yaw, pitch);
                     segs.push(Segment { t0, t1, p0: p, v });
                     p = p + v * (t1 - t0);
                     k += 1;
@@ -89,9 +179,17 @@ impl Truth {
     }
 }
 
+/// Smallest `|dp + t·dv|` for `t` in `[0, duration]`.
+fn min_distance_linear(dp: P3, dv: P3, duration: f64) -> f64 {
+    let a = dv.dot(dv);
+    // d/dt |dp + t dv|² = 0 at t* = -dp·dv / |dv|²; clamp to the interval.
+    let t = if a > 0.0 { (-dp.dot(dv) / a).clamp(0.0, duration) } else { 0.0 };
+    (dp + dv * t).norm()
+}
+
 /// Smallest distance over `[0, horizon]` between the primary (from `p`, velocity `v`) and
 /// the sampled secondary (its surface for a box, its centre otherwise).
-pub fn min_distance(p: Vec3, v: Vec3, s: &Sampled, horizon: f64) -> f64 {
+pub fn min_distance(p: P3, v: P3, s: &Sampled, horizon: f64) -> f64 {
     match s {
         Sampled::Path(segs) => segs
             .iter()
@@ -114,7 +212,7 @@ pub fn min_distance(p: Vec3, v: Vec3, s: &Sampled, horizon: f64) -> f64 {
     }
 }
 
-fn distance_point_aabb(q: Vec3, min: Vec3, max: Vec3) -> f64 {
-    let c = Vec3::new(q.x.clamp(min.x, max.x), q.y.clamp(min.y, max.y), q.z.clamp(min.z, max.z));
+fn distance_point_aabb(q: P3, min: P3, max: P3) -> f64 {
+    let c = P3::new(q.x.clamp(min.x, max.x), q.y.clamp(min.y, max.y), q.z.clamp(min.z, max.z));
     (q - c).norm()
 }

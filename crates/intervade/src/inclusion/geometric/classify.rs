@@ -4,18 +4,20 @@ use super::planar_sector::{intersects_boundary_boundary, PlanarSector};
 use crate::error::Error;
 use crate::interval::Inclusion;
 use crate::model::Sector;
-use crate::real::Real;
+use crate::real::{per_precision, Real};
 
-/// Largest pitch and height difference (rad, m) still taken as the common plane.
-const COPLANAR_TOLERANCE: Real = 1e-12;
+/// Largest pitch and height difference (rad, m) still taken as the common plane: 1e-12 in
+/// `f64`, 1e-6 in `f32`.
+const COPLANAR_TOLERANCE: Real = per_precision(1e-12, 1e-6);
 /// Cut (m and rad) from the inner sector before testing containment: touching from inside
-/// still counts as inside.
-const CONTAINMENT_MARGIN: Real = 1e-6;
+/// still counts as inside. 1e-6 in `f64`, 1e-3 in `f32` (far above the touching tolerance
+/// of [`super::plane`] in both, so a shrunk sector does not touch what holds it).
+const CONTAINMENT_MARGIN: Real = per_precision(1e-6, 1e-3);
 
 /// The report's geometric test (§3.2, Table 1) of sector `secondary` against sector `primary`:
 /// [`Inclusion::Free`] (`1`) if they are disjoint, [`Inclusion::Colliding`] (`0`) if one lies
 /// inside the other, [`Inclusion::Undecided`] (`[0,1]`) if they overlap in part. Touching
-/// counts as overlap; containment allows 1e-6 (m, rad) of slack.
+/// counts as overlap; containment allows 1e-6 (m, rad) of slack (1e-3 in the `f32` build).
 ///
 /// Built from the sub-interval interactions of the two boundaries (inner arc, outer arc, two
 /// bounding segments: arc–arc, segment–arc, segment–segment) and a containment check.
@@ -24,7 +26,8 @@ const CONTAINMENT_MARGIN: Real = 1e-6;
 ///
 /// # Errors
 /// An invalid sector (its field). `sector.pitch` unless both sectors lie in a common plane
-/// (pitch 0 and equal origin z, within 1e-12): the report's head-on restriction.
+/// (pitch 0 and equal origin z, within 1e-12; 1e-6 in the `f32` build): the report's head-on
+/// restriction.
 pub fn test_sector_sector(primary: &Sector, secondary: &Sector) -> Result<Inclusion, Error> {
     let primary = validated(primary)?;
     let secondary = validated(secondary)?;
@@ -213,7 +216,7 @@ mod tests {
     /// Samples per sector.
     const SAMPLES: usize = 200;
     /// A sample must be this far (m, rad) inside the other sector to count as inside it.
-    const STRICT: Real = 1e-6;
+    const STRICT: Real = CONTAINMENT_MARGIN;
 
     fn config() -> Config {
         Config {
@@ -227,10 +230,12 @@ mod tests {
 
     /// Random coplanar sectors, degenerate widths, zero inner ranges and full turns included.
     fn any_sector() -> impl Strategy<Value = Sector> {
-        let width = prop_oneof![1 => Just(0.0), 4 => 0.0..2.0];
-        let inner = prop_oneof![1 => Just(0.0), 4 => 0.0..1.5];
-        let span = prop_oneof![1 => Just(0.0), 1 => Just(TAU), 4 => 0.0..TAU];
-        (-2.5..2.5, -2.5..2.5, inner, width, -TAU..TAU, span)
+        // Ranges of [`Real`] (untyped float literals would make them `f64`).
+        let r = |lo: Real, hi: Real| lo..hi;
+        let width = prop_oneof![1 => Just(0.0), 4 => r(0.0, 2.0)];
+        let inner = prop_oneof![1 => Just(0.0), 4 => r(0.0, 1.5)];
+        let span = prop_oneof![1 => Just(0.0), 1 => Just(TAU), 4 => r(0.0, TAU)];
+        (r(-2.5, 2.5), r(-2.5, 2.5), inner, width, r(-TAU, TAU), span)
             .prop_map(|(x, y, lo, w, yaw, span)| sector_at(x, y, (lo, lo + w), (yaw, yaw_end(yaw, span))))
     }
 
@@ -264,7 +269,7 @@ mod tests {
         } else {
             past <= span - margin || past >= TAU + margin || r <= -margin
         };
-        let full_turn = span >= TAU - 1e-9;
+        let full_turn = span >= TAU - crate::real::per_precision(1e-9, 2e-5);
         r >= s.range.lo + margin && r <= s.range.hi - margin && (full_turn || in_yaw)
     }
 
@@ -279,7 +284,8 @@ mod tests {
     }
 
     fn fractions() -> impl Strategy<Value = [(Real, Real); SAMPLES]> {
-        prop::array::uniform((0.0..=1.0, 0.0..=1.0))
+        let unit = || (0.0 as Real)..=1.0;
+        prop::array::uniform((unit(), unit()))
     }
 
     proptest! {

@@ -30,11 +30,13 @@
 //! are never `1`. Containment is tested on the inner sector shrunk by 1e-6 (m and rad), so a
 //! sector touching the other's boundary from inside (Table 1, case 3) is `0`; so is one
 //! poking out by less than that. The cut moves the apex by only 1e-6 m, so a sector with its
-//! apex on the other's boundary and an edge along it stays touching and is `[0,1]`.
+//! apex on the other's boundary and an edge along it stays touching and is `[0,1]`. In the
+//! `f32` build (`intervade-f32`), where 1e-9 is below the resolution, the tolerances are
+//! 2e-5 (touching), 1e-3 (containment cut) and 1e-6 (common plane).
 //!
 //! # Limits (not hidden)
 //! - Only for sectors in a common plane: both pitch intervals at 0 and the same origin height
-//!   (within 1e-12). Anything else is rejected with an error on `sector.pitch`: the report's
+//!   (within 1e-12; 1e-6 in `f32`). Anything else is rejected with an error on `sector.pitch`: the report's
 //!   "head-on" restriction. Use the interval test for 3D.
 //! - End positions only, no radii, plain floating point: this test is **not** claimed sound.
 //!   The sound test is [`test_motion_secondary`](crate::inclusion::test_motion_secondary).

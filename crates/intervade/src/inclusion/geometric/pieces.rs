@@ -156,7 +156,8 @@ mod tests {
         let quarter = arc(0.0, 0.0, 1.0, 0.0, PI / 2.0);
         assert!(intersects_segment_arc(&segment(1.0, -1.0, 1.0, 1.0), &quarter));
         assert!(intersects_segment_arc(&segment(0.0, 0.0, 0.6, 0.8), &quarter));
-        assert!(!intersects_segment_arc(&segment(1.0 + 1e-6, -1.0, 1.0 + 1e-6, 1.0), &quarter));
+        let off = 1.0 + crate::real::per_precision(1e-6, 1e-3);
+        assert!(!intersects_segment_arc(&segment(off, -1.0, off, 1.0), &quarter));
     }
 
     #[test]

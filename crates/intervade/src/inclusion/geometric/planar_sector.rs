@@ -130,6 +130,7 @@ mod tests {
     fn shrinking_keeps_degenerate_widths() {
         let arc = sector(0.0, 0.0, (1.0, 1.0), (0.0, 1.0)).shrunk(0.1);
         assert_eq!(arc.range, Interval::point(1.0));
-        assert!((arc.yaw.start - 0.1).abs() < 1e-15 && (arc.yaw.span - 0.8).abs() < 1e-15);
+        let close = crate::real::per_precision(1e-15, 1e-6);
+        assert!((arc.yaw.start - 0.1).abs() < close && (arc.yaw.span - 0.8).abs() < close);
     }
 }

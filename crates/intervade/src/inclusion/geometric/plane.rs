@@ -1,12 +1,13 @@
 //! Points of the common plane and ranges of angles modulo 2π.
 
-use crate::real::{atan2, cos, floor, sin, sqrt, Real, TAU};
+use crate::real::{atan2, cos, floor, per_precision, sin, sqrt, Real, TAU};
 use core::ops::{Add, Mul, Sub};
 
-/// Points closer than this (m) count as touching.
-pub(super) const LENGTH_TOLERANCE: Real = 1e-9;
-/// Angles closer than this (rad) count as equal.
-pub(super) const ANGLE_TOLERANCE: Real = 1e-9;
+/// Points closer than this (m) count as touching: 1e-9 in `f64`, 2e-5 in `f32` (about 40
+/// ulps at 8 m, above the rounding of the pieces' intersections there).
+pub(super) const LENGTH_TOLERANCE: Real = per_precision(1e-9, 2e-5);
+/// Angles closer than this (rad) count as equal: 1e-9 in `f64`, 2e-5 in `f32`.
+pub(super) const ANGLE_TOLERANCE: Real = per_precision(1e-9, 2e-5);
 
 /// A point or vector of the plane `z = const` (m).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -142,7 +143,7 @@ mod tests {
         assert!(range.contains(0.0));
         assert!(range.contains(-1e-12));
         assert!(range.contains(PI / 2.0));
-        assert!(!range.contains(-1e-6));
+        assert!(!range.contains(-per_precision(1e-6, 1e-3)));
     }
 
     #[test]
@@ -158,6 +159,7 @@ mod tests {
         assert!(full.is_full() && full.contains(123.0));
         assert_eq!(full.shrunk(0.1), full);
         let part = AngleRange::new(0.0, 1.0).shrunk(0.1);
-        assert!((part.start - 0.1).abs() < 1e-15 && (part.end() - 0.9).abs() < 1e-15);
+        let close = per_precision(1e-15, 1e-6);
+        assert!((part.start - 0.1).abs() < close && (part.end() - 0.9).abs() < close);
     }
 }

@@ -1,0 +1,77 @@
+//! Settings as written to the core's [`Config`].
+
+use super::checks::{core_error, non_negative, positive};
+use super::schema::{ConfigInput, MethodKind};
+use crate::cli_error::{CliError, CliResult};
+use intervade::decide::MAX_STEPS_PER_DIM;
+use intervade::inclusion::{TimeBisection, MAX_SLICES};
+use intervade::{Config, Method};
+
+/// Default bisections per dimension of the seed and bisect methods.
+pub const DEFAULT_STEPS: [usize; 3] = [10, 10, 10];
+/// Default relative box width of the paving.
+pub const DEFAULT_EPS: f64 = 0.02;
+/// Default box budget of the paving.
+pub const DEFAULT_MAX_BOXES: usize = 4096;
+
+/// Builds and checks the settings at `config`.
+pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
+    let dt = positive("config.dt", c.dt)?;
+    let horizon = positive("config.horizon", c.horizon.unwrap_or(dt))?;
+    if horizon < dt {
+        return Err(CliError::field("config.horizon", format!("must be at least config.dt ({dt} s), got {horizon}")));
+    }
+    let m = &c.method;
+    let only = |field: &str, set: bool| -> CliResult<()> {
+        if set {
+            let kind = serde_json::to_value(m.kind).map(|v| v.to_string()).unwrap_or_default();
+            return Err(CliError::field(format!("config.method.{field}"), format!("does not apply to kind {kind}")));
+        }
+        Ok(())
+    };
+    let method = match m.kind {
+        MethodKind::Seed | MethodKind::Bisect => {
+            only("eps", m.eps.is_some())?;
+            only("max_boxes", m.max_boxes.is_some())?;
+            let steps = m.steps.unwrap_or(DEFAULT_STEPS);
+            if steps.iter().any(|&n| n > MAX_STEPS_PER_DIM) {
+                return Err(CliError::field(
+                    "config.method.steps",
+                    format!("must be at most {MAX_STEPS_PER_DIM} per dimension"),
+                ));
+            }
+            if m.kind == MethodKind::Seed {
+                Method::Seed { steps }
+            } else {
+                Method::Bisect { steps }
+            }
+        }
+        MethodKind::Paving => {
+            only("steps", m.steps.is_some())?;
+            let eps = positive("config.method.eps", m.eps.unwrap_or(DEFAULT_EPS))?;
+            let max_boxes = m.max_boxes.unwrap_or(DEFAULT_MAX_BOXES);
+            if max_boxes == 0 {
+                return Err(CliError::field("config.method.max_boxes", "must be at least 1"));
+            }
+            Method::Paving { eps, max_boxes }
+        }
+    };
+    if c.time_slices == 0 || c.time_slices > MAX_SLICES {
+        return Err(CliError::field("config.time_slices", format!("must be within 1..={MAX_SLICES}")));
+    }
+    if c.grid == 0 || c.grid > 16 {
+        return Err(CliError::field("config.grid", "must be within 1..=16"));
+    }
+    let config = Config {
+        dt,
+        horizon,
+        margin: non_negative("config.margin", c.margin)?,
+        method,
+        strategy: c.strategy,
+        fallback: c.fallback,
+        time: TimeBisection { max_slices: c.time_slices },
+        grid: c.grid,
+    };
+    config.validate().map_err(|e| core_error("config", e))?;
+    Ok(config)
+}

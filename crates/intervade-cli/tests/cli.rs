@@ -1,0 +1,451 @@
+//! End-to-end tests of the `intervade` binary: every command, every bad-input case.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_intervade");
+const CRATE: &str = env!("CARGO_MANIFEST_DIR");
+
+fn data(name: &str) -> PathBuf {
+    Path::new(CRATE).join("data").join(name)
+}
+
+fn run(args: &[&str]) -> Output {
+    match Command::new(BIN).args(args).output() {
+        Ok(o) => o,
+        Err(e) => panic!("cannot run {BIN}: {e}"),
+    }
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = run(args);
+    assert!(o.status.success(), "{args:?} failed ({:?}): {}", o.status.code(), stderr(&o));
+    stdout(&o)
+}
+
+fn json(text: &str) -> Value {
+    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
+}
+
+/// A fresh directory for one test's outputs.
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("intervade-cli-tests").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap_or_else(|e| panic!("cannot create {}: {e}", dir.display()));
+    dir
+}
+
+/// Asserts exit code 2 and that stderr names every one of `parts`.
+fn bad_input(args: &[&str], parts: &[&str]) {
+    let o = run(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?} should exit 2; stderr: {err}");
+    for p in parts {
+        assert!(err.contains(p), "{args:?}: stderr lacks {p:?}: {err}");
+    }
+}
+
+// ---------------------------------------------------------------- table1
+
+#[test]
+fn table1_json_equals_the_vectors() {
+    let out = json(&ok(&["table1", "--json"]));
+    let vectors = json(&std::fs::read_to_string(data("table1.json")).unwrap_or_default());
+    let rows = out.as_array().unwrap_or_else(|| panic!("not a list: {out}"));
+    let cases = vectors["cases"].as_array().unwrap_or_else(|| panic!("vectors have no cases"));
+    assert_eq!(rows.len(), cases.len());
+    for (row, case) in rows.iter().zip(cases) {
+        let interval = &row["interval_result"];
+        assert!(["1", "[0,1]", "0"].contains(&interval.as_str().unwrap_or("")), "interval_result {interval}");
+        let mut row = row.clone();
+        if let Some(m) = row.as_object_mut() {
+            m.remove("interval_result");
+        }
+        assert_eq!(numbers_as_f64(&row), numbers_as_f64(case), "computed row differs from the report's");
+    }
+}
+
+#[test]
+fn table1_text_lists_every_case() {
+    let out = ok(&["table1"]);
+    for case in ["1 ", "2 ", "3 "] {
+        assert!(out.lines().any(|l| l.starts_with(case)), "case {case} missing:\n{out}");
+    }
+    assert!(out.contains("geometric") && out.contains("interval"), "{out}");
+}
+
+/// The same value with every number as an `f64` (so that `0` equals `0.0`).
+fn numbers_as_f64(v: &Value) -> Value {
+    match v {
+        Value::Number(n) => n.as_f64().map_or(Value::Null, Value::from),
+        Value::Array(a) => Value::Array(a.iter().map(numbers_as_f64).collect()),
+        Value::Object(m) => Value::Object(m.iter().map(|(k, x)| (k.clone(), numbers_as_f64(x))).collect()),
+        other => other.clone(),
+    }
+}
+
+// ---------------------------------------------------------------- free
+
+/// The fenced ```json block that follows `marker` in docs/cli.md.
+fn doc_block(marker: &str) -> Value {
+    let doc = std::fs::read_to_string(Path::new(CRATE).join("../../docs/cli.md")).unwrap_or_default();
+    let after = doc.split(marker).nth(1).unwrap_or_else(|| panic!("docs/cli.md lacks {marker}"));
+    let body = after.split("```json").nth(1).and_then(|b| b.split("```").next()).unwrap_or("");
+    json(body)
+}
+
+fn keys(v: &Value) -> Vec<String> {
+    let mut k: Vec<String> = v.as_object().map(|m| m.keys().cloned().collect()).unwrap_or_default();
+    k.sort();
+    k
+}
+
+#[test]
+fn documented_example_is_the_shipped_file() {
+    let file = json(&std::fs::read_to_string(data("example_problem.json")).unwrap_or_default());
+    assert_eq!(
+        doc_block("<!-- example-problem -->"),
+        file,
+        "docs/cli.md's example differs from data/example_problem.json"
+    );
+}
+
+fn within(x: f64, r: &Value) -> bool {
+    let (lo, hi) = (r[0].as_f64().unwrap_or(f64::NAN), r[1].as_f64().unwrap_or(f64::NAN));
+    lo <= x && x <= hi
+}
+
+#[test]
+fn free_on_the_documented_example() {
+    let example = data("example_problem.json");
+    let out = json(&ok(&["free", example.to_str().unwrap_or(""), "--json"]));
+    let documented = doc_block("<!-- example-output -->");
+    assert_eq!(keys(&out), keys(&documented), "top-level keys differ from docs/cli.md");
+    assert_eq!(keys(&out["secondaries"][0]), keys(&documented["secondaries"][0]));
+    assert_eq!(keys(&out["command"]), keys(&documented["command"]));
+    let secondaries = out["secondaries"].as_array().cloned().unwrap_or_default();
+    assert_eq!(secondaries.len(), 6);
+    for s in &secondaries {
+        assert!(["1", "[0,1]", "0"].contains(&s["test"].as_str().unwrap_or("")), "test {}", s["test"]);
+    }
+    assert!(out["tests"].as_u64().unwrap_or(0) > 0);
+    assert_eq!(out["fallback_used"], Value::Bool(false), "the example has free commands");
+    assert_eq!(out["proved_free"], Value::Bool(true));
+    // The chosen command lies in U and outside every collision box (bisect: U minus J is proved)...
+    let c = &out["command"];
+    let (speed, yaw, pitch) =
+        (c["speed"].as_f64().unwrap_or(f64::NAN), c["yaw"].as_f64().unwrap_or(0.0), c["pitch"].as_f64().unwrap_or(0.0));
+    let u = &out["admissible"];
+    assert!(within(speed, &u["speed"]) && within(yaw, &u["yaw"]) && within(pitch, &u["pitch"]), "{c} not in U {u}");
+    for s in &secondaries {
+        let j = &s["collision_box"];
+        if !j.is_null() {
+            let inside = within(speed, &j["speed"]) && within(yaw, &j["yaw"]) && within(pitch, &j["pitch"]);
+            assert!(!inside, "chosen command {c} lies in the collision box of {}", s["name"]);
+        }
+    }
+    // ... and the interval test of the command alone proves it free against each secondary.
+    for s in &secondaries {
+        assert_eq!(s["check"], "1", "chosen command not proved free against {}", s["name"]);
+    }
+    assert_eq!(out["check_all_free"], Value::Bool(true));
+}
+
+#[test]
+fn free_text_output_and_figure() {
+    let dir = scratch("free_figure");
+    let png = dir.join("decision.png");
+    let example = data("example_problem.json");
+    let out = ok(&["free", example.to_str().unwrap_or(""), "--figure", png.to_str().unwrap_or("")]);
+    assert!(out.contains("chosen command") && out.contains("walker"), "{out}");
+    let bytes = std::fs::read(&png).unwrap_or_default();
+    assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "not a PNG: {}", png.display());
+}
+
+#[test]
+fn free_with_paving_and_seed() {
+    let dir = scratch("free_methods");
+    let mut problem = json(&std::fs::read_to_string(data("example_problem.json")).unwrap_or_default());
+    for method in
+        [serde_json::json!({"kind": "paving", "eps": 0.05, "max_boxes": 512}), serde_json::json!({"kind": "seed"})]
+    {
+        problem["config"]["method"] = method.clone();
+        let file = dir.join("p.json");
+        std::fs::write(&file, problem.to_string()).unwrap_or_default();
+        let out = json(&ok(&["free", file.to_str().unwrap_or(""), "--json"]));
+        assert_eq!(out["method"], method["kind"]);
+        let representation = if method["kind"] == "paving" { "paving" } else { "admissible_minus_collision_boxes" };
+        assert_eq!(out["free_set"]["representation"], representation);
+    }
+}
+
+/// The example with one change, written to a file of this test's directory.
+fn broken(test: &str, change: impl FnOnce(&mut Value)) -> PathBuf {
+    let mut problem = json(&std::fs::read_to_string(data("example_problem.json")).unwrap_or_default());
+    change(&mut problem);
+    let file = scratch(test).join("problem.json");
+    std::fs::write(&file, serde_json::to_string_pretty(&problem).unwrap_or_default()).unwrap_or_default();
+    file
+}
+
+fn free_rejects(test: &str, change: impl FnOnce(&mut Value), parts: &[&str]) {
+    let file = broken(test, change);
+    let name = file.to_str().unwrap_or("");
+    let mut all = vec![name];
+    all.extend_from_slice(parts);
+    bad_input(&["free", name], &all);
+}
+
+#[test]
+fn free_rejects_an_unknown_field() {
+    free_rejects(
+        "unknown_field",
+        |p| p["secondaries"][2]["colour"] = "red".into(),
+        &["secondaries[2].colour", "unknown field"],
+    );
+    free_rejects("unknown_top", |p| p["extra"] = 1.into(), &["extra", "unknown field"]);
+    free_rejects(
+        "unused_field",
+        |p| p["secondaries"][0]["velocity"] = serde_json::json!([0, 0, 0]),
+        &["secondaries[0].velocity", "does not apply"],
+    );
+}
+
+#[test]
+fn free_rejects_a_wrong_type() {
+    free_rejects("wrong_type", |p| p["primary"]["radius"] = "big".into(), &["primary.radius", "invalid type"]);
+    free_rejects(
+        "wrong_interval",
+        |p| p["secondaries"][2]["position"][0] = serde_json::json!([2.0, 1.0]),
+        &["secondaries[2].position[0]", "empty"],
+    );
+}
+
+#[test]
+fn free_rejects_nan() {
+    free_rejects(
+        "nan_string",
+        |p| p["primary"]["limits"]["speed_max"] = "NaN".into(),
+        &["primary.limits.speed_max", "invalid type"],
+    );
+    free_rejects(
+        "nan_interval",
+        |p| p["secondaries"][4]["speed"] = "NaN".into(),
+        &["secondaries[4].speed", "invalid type"],
+    );
+}
+
+#[test]
+fn free_rejects_a_negative_radius() {
+    free_rejects("negative_radius", |p| p["primary"]["radius"] = (-0.3).into(), &["primary.radius", "non-negative"]);
+    free_rejects(
+        "negative_secondary_radius",
+        |p| p["secondaries"][1]["radius"] = (-0.1).into(),
+        &["secondaries[1].radius", "non-negative"],
+    );
+}
+
+#[test]
+fn free_rejects_an_unknown_method() {
+    free_rejects(
+        "unknown_method",
+        |p| p["config"]["method"] = serde_json::json!({"kind": "rrt"}),
+        &["config.method.kind", "rrt"],
+    );
+    free_rejects("unknown_strategy", |p| p["config"]["strategy"] = "slowest".into(), &["config.strategy", "slowest"]);
+}
+
+#[test]
+fn free_rejects_out_of_range_settings() {
+    free_rejects("short_horizon", |p| p["config"]["horizon"] = 0.01.into(), &["config.horizon", "at least"]);
+    free_rejects(
+        "both_goal_and_preferred",
+        |p| p["preferred"] = serde_json::json!({"speed": 1.0}),
+        &["goal", "not both"],
+    );
+}
+
+#[test]
+fn free_rejects_a_missing_file_and_bad_json() {
+    bad_input(&["free", "no/such/problem.json"], &["no/such/problem.json", "cannot read"]);
+    let file = scratch("bad_json").join("p.json");
+    std::fs::write(&file, "{\"primary\": {").unwrap_or_default();
+    bad_input(&["free", file.to_str().unwrap_or("")], &["p.json", "invalid JSON"]);
+}
+
+// ---------------------------------------------------------------- simulate, compare
+
+#[test]
+fn simulate_writes_its_files() {
+    let dir = scratch("simulate");
+    let out = ok(&[
+        "simulate",
+        "circle-2d",
+        "--agents",
+        "3",
+        "--steps",
+        "8",
+        "--seed",
+        "5",
+        "--out",
+        dir.to_str().unwrap_or(""),
+    ]);
+    assert!(out.contains("circle-2d"), "{out}");
+    for f in [
+        "metrics.json",
+        "trajectories.csv",
+        "series.csv",
+        "paths_top.png",
+        "paths_side.png",
+        "min_separation.png",
+        "decision_time.png",
+    ] {
+        assert!(dir.join(f).is_file(), "{f} not written");
+    }
+    let metrics = json(&std::fs::read_to_string(dir.join("metrics.json")).unwrap_or_default());
+    for k in METRIC_KEYS {
+        assert!(metrics.get(k).is_some(), "metrics.json lacks {k}");
+    }
+    assert_eq!(metrics["method"], "bisect");
+    assert_eq!(metrics["agents"], 3);
+    let csv = std::fs::read_to_string(dir.join("trajectories.csv")).unwrap_or_default();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("step,agent,x,y,z"));
+    let steps = metrics["steps"].as_u64().unwrap_or(0) as usize;
+    assert_eq!(lines.count(), 3 * (steps + 1), "one row per agent per step, start included");
+}
+
+#[test]
+fn simulate_json_and_method_override() {
+    let dir = scratch("simulate_json");
+    let out = json(&ok(&[
+        "simulate",
+        "circle-2d",
+        "--agents",
+        "2",
+        "--steps",
+        "4",
+        "--method",
+        "straight",
+        "--json",
+        "--out",
+        dir.to_str().unwrap_or(""),
+    ]));
+    assert_eq!(out["method"], "straight");
+}
+
+const METRIC_KEYS: [&str; 14] = [
+    "method",
+    "scenario",
+    "agents",
+    "steps",
+    "collisions",
+    "guarantee_violations",
+    "min_separation_ratio",
+    "reached_fraction",
+    "makespan_s",
+    "path_ratio",
+    "empty_free_set_steps",
+    "us_per_agent_step_median",
+    "us_per_agent_step_p99",
+    "wall_time_s",
+];
+
+#[test]
+fn compare_json_has_one_row_per_method() {
+    let out = json(&ok(&[
+        "compare",
+        "circle-2d",
+        "--methods",
+        "bisect,orca,potential-field,straight",
+        "--agents",
+        "3",
+        "--steps",
+        "6",
+        "--seed",
+        "2",
+        "--json",
+    ]));
+    let rows = out.as_array().cloned().unwrap_or_default();
+    let methods: Vec<&str> = rows.iter().filter_map(|r| r["method"].as_str()).collect();
+    assert_eq!(methods, ["bisect", "orca", "potential-field", "straight"]);
+    for r in &rows {
+        for k in METRIC_KEYS {
+            assert!(r.get(k).is_some(), "row lacks {k}: {r}");
+        }
+        assert_eq!(r["agents"], 3);
+    }
+}
+
+#[test]
+fn compare_out_writes_combined_and_per_method_files() {
+    let dir = scratch("compare");
+    let out = ok(&[
+        "compare",
+        "circle-2d",
+        "--methods",
+        "bisect,straight",
+        "--agents",
+        "3",
+        "--steps",
+        "6",
+        "--out",
+        dir.to_str().unwrap_or(""),
+    ]);
+    assert!(out.contains("bisect") && out.contains("straight") && out.contains("collisions"), "{out}");
+    for f in ["compare.json", "compare.md", "compare_min_separation.png", "compare_decision_time.png"] {
+        assert!(dir.join(f).is_file(), "{f} not written");
+    }
+    for m in ["bisect", "straight"] {
+        assert!(
+            dir.join(m).join("metrics.json").is_file() && dir.join(m).join("paths_top.png").is_file(),
+            "{m}/ incomplete"
+        );
+    }
+    let rows = json(&std::fs::read_to_string(dir.join("compare.json")).unwrap_or_default());
+    assert_eq!(rows.as_array().map(Vec::len), Some(2));
+    let md = std::fs::read_to_string(dir.join("compare.md")).unwrap_or_default();
+    assert!(md.contains("| method |") && md.contains("| straight |"), "{md}");
+}
+
+#[test]
+fn simulate_and_compare_reject_bad_input() {
+    let dir = scratch("bad_scenarios");
+    let out = dir.to_str().unwrap_or("");
+    bad_input(&["simulate", "circle-2d", "--method", "rrt", "--out", out], &["--method", "rrt"]);
+    bad_input(&["compare", "circle-2d", "--methods", "bisect,rrt"], &["--methods", "rrt"]);
+    bad_input(&["simulate", "circle-2d", "--strategy", "slowest", "--out", out], &["--strategy", "slowest"]);
+    bad_input(&["simulate", "no/such/scenario.toml", "--out", out], &["no/such/scenario.toml", "cannot read"]);
+    let negative = dir.join("negative.toml");
+    std::fs::write(
+        &negative,
+        "name = \"neg\"\n[agents]\nradius = -1.0\n[layout]\nkind = \"circle\"\ncount = 4\nradius = 10.0\n",
+    )
+    .unwrap_or_default();
+    bad_input(
+        &["simulate", negative.to_str().unwrap_or(""), "--out", out],
+        &["negative.toml", "agents.radius", "non-negative"],
+    );
+    let unknown = dir.join("unknown.toml");
+    std::fs::write(&unknown, "name = \"u\"\ncolour = 3\n").unwrap_or_default();
+    bad_input(&["compare", unknown.to_str().unwrap_or("")], &["unknown.toml", "colour"]);
+    let nan = dir.join("nan.toml");
+    std::fs::write(
+        &nan,
+        "name = \"n\"\n[agents]\nradius = nan\n[layout]\nkind = \"circle\"\ncount = 4\nradius = 10.0\n",
+    )
+    .unwrap_or_default();
+    bad_input(&["simulate", nan.to_str().unwrap_or(""), "--out", out], &["nan.toml", "agents.radius"]);
+    let wrong_type = dir.join("wrong_type.toml");
+    std::fs::write(&wrong_type, "name = \"w\"\n[agents]\nradius = \"big\"\n").unwrap_or_default();
+    bad_input(&["simulate", wrong_type.to_str().unwrap_or(""), "--out", out], &["wrong_type.toml", "radius"]);
+}

@@ -1,0 +1,163 @@
+//! Continuous-time collision accounting per step (DESIGN §7) and the run's summary.
+//!
+//! During a step every agent moves from `p` to `p + v·dt`. For each pair with a cooperative
+//! agent whose paths can come within reach, the least distance over the step is exact:
+//! `min_distance_linear` on the relative motion (agent–agent, agent–sphere) or the
+//! segment–box distance (agent–box). A pair is in contact during a step when that distance
+//! is below `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
+//! contact the step before); a guarantee violation is counted per pair-step in contact whose
+//! cooperative agent(s) had a proved-free command.
+
+use crate::broad_phase::Grid;
+use crate::geometry::{min_distance_linear, segment_box_distance};
+use crate::metrics::{quantile, Metrics};
+use crate::simulation::{SimAgent, Simulation};
+use crate::spec::{AgentKind, Shape};
+use intervade::Vec3;
+use rayon::prelude::*;
+use std::collections::HashSet;
+
+/// Running totals of a simulation.
+#[derive(Default)]
+pub(crate) struct Totals {
+    pub(crate) collisions: usize,
+    pub(crate) violations: usize,
+    pub(crate) min_separation: Option<f64>,
+    pub(crate) fallbacks: usize,
+    pub(crate) cap_hits: usize,
+    pub(crate) rounds_sum: usize,
+    pub(crate) rounds_max: usize,
+    pub(crate) decision_us: Vec<f32>,
+    pub(crate) wall_time_s: f64,
+    pub(crate) contacts: HashSet<(usize, usize)>,
+}
+
+/// What one step's accounting found.
+pub(crate) struct StepContacts {
+    pub(crate) contacts: HashSet<(usize, usize)>,
+    pub(crate) new_collisions: usize,
+    pub(crate) violations: usize,
+    pub(crate) min_separation: Option<f64>,
+}
+
+fn min_opt(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
+/// Per cooperative agent: least separation ratio, and pairs in contact with a violation flag.
+type AgentContacts = (Option<f64>, Vec<((usize, usize), bool)>);
+
+/// Least distance during the step between agent `a` (velocity `va`) and `b` (`vb`).
+fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64 {
+    let p = a.state.position;
+    match b.kind {
+        AgentKind::Static(Shape::Aabb { min, max }) => segment_box_distance(p, p + va * dt, min, max),
+        _ => min_distance_linear(b.state.position - p, vb - va, dt),
+    }
+}
+
+/// Checks the step about to be taken: `velocity[i]` held by agent `i` for `dt`;
+/// `proved[i]` whether its command was proved free.
+pub(crate) fn check_step(
+    agents: &[SimAgent],
+    velocity: &[Vec3],
+    proved: &[bool],
+    dt: f64,
+    previous: &HashSet<(usize, usize)>,
+) -> StepContacts {
+    let movers = || agents.iter().filter(|a| !a.is_static());
+    let r_max = movers().map(|a| a.radius).fold(0.0, f64::max);
+    let v_max = movers().map(|a| velocity[a.id].norm()).fold(0.0, f64::max);
+    // Pairs farther apart than this cannot come within 2·r_max during the step: skip them,
+    // keeping a margin so the separation ratio is measured near contact too.
+    let range = 2.0 * r_max + 2.0 * v_max * dt + 1.0;
+    let positions: Vec<_> = agents.iter().map(|a| a.state.position).collect();
+    let grid = Grid::build(&positions, movers().map(|a| a.id), range);
+    let obstacles: Vec<&SimAgent> = agents.iter().filter(|a| a.is_static()).collect();
+    let per_agent: Vec<AgentContacts> = agents
+        .par_iter()
+        .filter(|a| a.is_cooperative())
+        .map(|a| {
+            let i = a.id;
+            let mut min_ratio = None;
+            let mut hits = Vec::new();
+            let mut visit = |b: &SimAgent| {
+                let sum = a.radius + b.radius;
+                let d = pair_distance(a, velocity[i], b, velocity[b.id], dt);
+                if sum > 0.0 {
+                    min_ratio = min_opt(min_ratio, Some(d / sum));
+                }
+                if d < sum {
+                    let violation = proved[i] || (b.is_cooperative() && proved[b.id]);
+                    hits.push(((i.min(b.id), i.max(b.id)), violation));
+                }
+            };
+            grid.for_each_near(a.state.position, range, |j| {
+                let b = &agents[j];
+                let counted_by_other = b.is_cooperative() && j < i;
+                if j != i && !counted_by_other && (b.state.position - a.state.position).norm() <= range {
+                    visit(b);
+                }
+            });
+            let reach = a.radius + velocity[i].norm() * dt + 1.0;
+            for o in &obstacles {
+                let (q, r) = crate::methods::obstacle_closest(o, a.state.position);
+                if (q - a.state.position).norm() - r <= reach {
+                    visit(o);
+                }
+            }
+            (min_ratio, hits)
+        })
+        .collect();
+    let mut out = StepContacts { contacts: HashSet::new(), new_collisions: 0, violations: 0, min_separation: None };
+    for (ratio, hits) in per_agent {
+        out.min_separation = min_opt(out.min_separation, ratio);
+        for (pair, violation) in hits {
+            if out.contacts.insert(pair) {
+                out.new_collisions += usize::from(!previous.contains(&pair));
+                out.violations += usize::from(violation);
+            }
+        }
+    }
+    out
+}
+
+/// The run's summary so far.
+pub(crate) fn summarise(sim: &Simulation) -> Metrics {
+    let t = &sim.totals;
+    let coop: Vec<&SimAgent> = sim.agents.iter().filter(|a| a.is_cooperative()).collect();
+    let reached: Vec<&&SimAgent> = coop.iter().filter(|a| a.reached_at.is_some()).collect();
+    let ratios: Vec<f64> = reached
+        .iter()
+        .filter_map(|a| {
+            let straight = (a.goal? - a.start).norm();
+            (straight > 0.0).then(|| a.path_length_at_reach.unwrap_or(a.path_length) / straight)
+        })
+        .collect();
+    let mut us = t.decision_us.clone();
+    let steps = sim.steps_done;
+    Metrics {
+        method: sim.config.method.name().to_string(),
+        scenario: sim.scenario.clone(),
+        agents: sim.agents.iter().filter(|a| !a.is_static()).count(),
+        steps,
+        collisions: t.collisions,
+        guarantee_violations: t.violations,
+        min_separation_ratio: t.min_separation,
+        reached_fraction: if coop.is_empty() { 0.0 } else { reached.len() as f64 / coop.len() as f64 },
+        reached: reached.len(),
+        makespan_s: reached.iter().filter_map(|a| a.reached_at).fold(0.0, f64::max),
+        path_ratio: (!ratios.is_empty()).then(|| ratios.iter().sum::<f64>() / ratios.len() as f64),
+        empty_free_set_steps: t.fallbacks,
+        us_per_agent_step_median: quantile(&mut us, 0.5),
+        us_per_agent_step_p99: quantile(&mut us, 0.99),
+        wall_time_s: t.wall_time_s,
+        neighbour_cap_hits: t.cap_hits,
+        rounds_max: t.rounds_max,
+        rounds_mean: if steps == 0 { 0.0 } else { t.rounds_sum as f64 / steps as f64 },
+    }
+}

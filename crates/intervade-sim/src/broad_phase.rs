@@ -1,0 +1,46 @@
+//! Uniform grid over positions (cells hashed), so a neighbour query costs what the
+//! neighbourhood holds, not N.
+
+use intervade::Vec3;
+use std::collections::HashMap;
+
+type Cell = (i64, i64, i64);
+
+/// Points bucketed in cubic cells of side `cell`.
+pub(crate) struct Grid {
+    cell: f64,
+    buckets: HashMap<Cell, Vec<u32>>,
+}
+
+impl Grid {
+    /// The grid of `points[i]` for `i` in `members`, cells of side `cell` (> 0).
+    pub(crate) fn build(points: &[Vec3], members: impl Iterator<Item = usize>, cell: f64) -> Self {
+        let cell = if cell.is_finite() && cell > 0.0 { cell } else { 1.0 };
+        let mut buckets: HashMap<Cell, Vec<u32>> = HashMap::new();
+        for i in members {
+            buckets.entry(cell_of(points[i], cell)).or_default().push(i as u32);
+        }
+        Self { cell, buckets }
+    }
+
+    /// Calls `f` on every member in the cells that a ball of `radius` around `p` touches
+    /// (a superset of the members within `radius`; the caller filters exactly).
+    pub(crate) fn for_each_near(&self, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
+        let lo = cell_of(p - Vec3::new(radius, radius, radius), self.cell);
+        let hi = cell_of(p + Vec3::new(radius, radius, radius), self.cell);
+        for x in lo.0..=hi.0 {
+            for y in lo.1..=hi.1 {
+                for z in lo.2..=hi.2 {
+                    if let Some(b) = self.buckets.get(&(x, y, z)) {
+                        b.iter().for_each(|&j| f(j as usize));
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn cell_of(p: Vec3, cell: f64) -> Cell {
+    let c = |x: f64| (x / cell).floor() as i64;
+    (c(p.x), c(p.y), c(p.z))
+}

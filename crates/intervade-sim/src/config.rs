@@ -1,0 +1,180 @@
+//! Settings of one run: step, horizon, method, sensing noise, protocol and broad-phase caps.
+
+use crate::error::SimError;
+use core::fmt;
+use core::str::FromStr;
+use intervade::{Fallback, Strategy};
+use serde::{Deserialize, Serialize};
+
+/// How the controlled (cooperative) agents choose their commands in a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MethodKind {
+    /// intervade, Algorithm 1 of the seed report as written (not sound).
+    Seed,
+    /// intervade, sound per-dimension bisection.
+    Bisect,
+    /// intervade, SIVIA paving of the admissible box.
+    Paving,
+    /// ORCA through `dodgy_3d` (RVO2-3D port), its velocity then clamped to the vehicle's limits.
+    Orca,
+    /// Attractive goal + repulsive neighbours, clamped to the limits (seed report §2).
+    PotentialField,
+    /// Straight to the goal, no avoidance.
+    Straight,
+}
+
+impl MethodKind {
+    /// Every method, in the order of the comparison tables.
+    pub const ALL: [MethodKind; 6] = [
+        MethodKind::Seed,
+        MethodKind::Bisect,
+        MethodKind::Paving,
+        MethodKind::Orca,
+        MethodKind::PotentialField,
+        MethodKind::Straight,
+    ];
+
+    /// The name used in scenario files, on the command line and in metrics (`potential-field`).
+    pub fn name(self) -> &'static str {
+        match self {
+            MethodKind::Seed => "seed",
+            MethodKind::Bisect => "bisect",
+            MethodKind::Paving => "paving",
+            MethodKind::Orca => "orca",
+            MethodKind::PotentialField => "potential-field",
+            MethodKind::Straight => "straight",
+        }
+    }
+
+    /// Whether the method runs the intervade core (and so the cooperative protocol).
+    pub fn is_interval(self) -> bool {
+        matches!(self, MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving)
+    }
+}
+
+impl fmt::Display for MethodKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for MethodKind {
+    type Err = SimError;
+    fn from_str(s: &str) -> Result<Self, SimError> {
+        MethodKind::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| {
+            SimError::new(
+                "method",
+                format!("unknown method `{s}` (seed, bisect, paving, orca, potential-field, straight)"),
+            )
+        })
+    }
+}
+
+/// Bounded sensing errors (DESIGN §4): what each agent knows of the others.
+///
+/// The measured value is the true one plus uniform noise in `[-bound, bound]` on each axis;
+/// the core is given `measured ± bound`, which contains the true value (sound).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Noise {
+    /// Position error bound per axis (m).
+    pub position: f64,
+    /// Velocity error bound per axis (m/s).
+    pub velocity: f64,
+    /// Measurements are this many steps old; the boxes are widened by what the limits
+    /// allow over the delay, so they stay sound.
+    pub delay_steps: usize,
+}
+
+/// Parameters of the interval methods (see `intervade::Method`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IntervalParams {
+    /// Bisections per dimension from each side (seed, bisect): speed, yaw, pitch.
+    pub steps: [usize; 3],
+    /// Smallest box width relative to `U` (paving).
+    pub eps: f64,
+    /// Most boxes tested (paving).
+    pub max_boxes: usize,
+    /// Candidate lattice per dimension over `U` (seed, bisect).
+    pub grid: usize,
+    /// What the core does when nothing is proved free.
+    pub fallback: Fallback,
+    /// Time slices per inclusion test.
+    pub time_slices: usize,
+}
+
+impl Default for IntervalParams {
+    fn default() -> Self {
+        Self { steps: [8, 8, 8], eps: 0.05, max_boxes: 256, grid: 5, fallback: Fallback::MaxClearance, time_slices: 16 }
+    }
+}
+
+/// Parameters of the potential-field baseline.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PotentialParams {
+    /// Neighbours whose surface distance is below this range repel (m).
+    pub range: f64,
+    /// Gain of the repulsion (m²/s): speed added is `gain · (1/d − 1/range) / d`.
+    pub gain: f64,
+}
+
+impl Default for PotentialParams {
+    fn default() -> Self {
+        Self { range: 3.0, gain: 1.0 }
+    }
+}
+
+/// Settings of a simulation run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// Step (s): each command is held this long.
+    pub dt: f64,
+    /// Look-ahead of the interval methods and time horizon of ORCA (s), `>= dt`.
+    pub horizon: f64,
+    /// Extra distance added to the sum of radii by the interval methods (m).
+    pub margin: f64,
+    /// Method of the controlled agents.
+    pub method: MethodKind,
+    /// Choice among proved-free commands (interval methods).
+    pub strategy: Strategy,
+    /// Interval-method parameters.
+    pub interval: IntervalParams,
+    /// Potential-field parameters.
+    pub potential: PotentialParams,
+    /// Sensing noise.
+    pub noise: Noise,
+    /// Seed of every random stream (noise, random movers, generators).
+    pub seed: u64,
+    /// Cap on priority rounds of the cooperative protocol per step (see `docs/cooperative.md`).
+    pub max_rounds: usize,
+    /// Most neighbours (movers) given to one decision: the nearest are kept, hits are counted.
+    pub max_neighbours: usize,
+    /// A controlled agent has reached its goal once within this distance of it (m).
+    pub goal_tolerance: f64,
+    /// Record every agent's position at every step (`Simulation::trajectories`).
+    pub record_trajectories: bool,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            dt: 0.125,
+            horizon: 0.125,
+            margin: 0.0,
+            method: MethodKind::Bisect,
+            strategy: Strategy::GoalDirected,
+            interval: IntervalParams::default(),
+            potential: PotentialParams::default(),
+            noise: Noise::default(),
+            seed: 0,
+            max_rounds: 3,
+            max_neighbours: 32,
+            goal_tolerance: 0.5,
+            record_trajectories: true,
+        }
+    }
+}

@@ -1,0 +1,48 @@
+//! The interval methods: the intervade core on the sensed neighbourhood.
+
+use super::secondaries::secondary;
+use super::Context;
+use crate::config::{MethodKind, SimConfig};
+use crate::error::SimError;
+use intervade::decide::{Buffers, SecondaryResult};
+use intervade::inclusion::TimeBisection;
+use intervade::{Command, CommandBox, Config, Method, Secondary};
+
+/// The core's configuration for the run's interval method.
+pub(crate) fn core_config(c: &SimConfig) -> Config {
+    let p = &c.interval;
+    let method = match c.method {
+        MethodKind::Seed => Method::Seed { steps: p.steps },
+        MethodKind::Paving => Method::Paving { eps: p.eps, max_boxes: p.max_boxes },
+        _ => Method::Bisect { steps: p.steps },
+    };
+    Config {
+        dt: c.dt,
+        horizon: c.horizon,
+        margin: c.margin,
+        method,
+        strategy: c.strategy,
+        fallback: p.fallback,
+        time: TimeBisection { max_slices: p.time_slices },
+        grid: p.grid,
+    }
+}
+
+/// Agent `i`'s decision: (command, proved free, fallback used).
+pub(crate) fn decide(ctx: &Context, i: usize, shared: &[Option<Command>]) -> Result<(Command, bool, bool), SimError> {
+    let near = &ctx.near[i];
+    let mut secondaries: Vec<Secondary> = Vec::with_capacity(near.movers.len() + near.obstacles.len());
+    for &j in near.movers.iter().chain(&near.obstacles) {
+        secondaries.push(secondary(ctx, i, j, shared)?);
+    }
+    let n = secondaries.len();
+    let boxes = if ctx.config.method == MethodKind::Paving { ctx.config.interval.max_boxes } else { 0 };
+    let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
+    let (mut prepared, mut results) = (vec![None; n], vec![SecondaryResult::default(); n]);
+    let (mut free, mut stack) = (vec![empty; boxes], vec![empty; boxes]);
+    let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
+    let config = core_config(ctx.config);
+    let d = intervade::decide(&ctx.core_agent(i), &ctx.preferred(i), &secondaries, &config, buffers)
+        .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
+    Ok((d.command, d.proved_free, d.fallback.is_some()))
+}

@@ -1,0 +1,142 @@
+//! The TOML schema of a scenario file (every table rejects unknown fields; see
+//! `docs/scenarios.md`). Values are checked in `validate.rs`.
+
+use crate::config::SimConfig;
+use serde::Deserialize;
+
+/// A whole scenario file.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ScenarioFile {
+    pub(crate) name: String,
+    #[serde(default)]
+    pub(crate) description: String,
+    /// Step budget.
+    #[serde(default = "default_steps")]
+    pub(crate) steps: usize,
+    /// `[config]`: the run's settings (`SimConfig`).
+    #[serde(default)]
+    pub(crate) config: SimConfig,
+    /// `[agents]`: body and limits shared by generated and listed agents.
+    #[serde(default)]
+    pub(crate) agents: Body,
+    /// `[layout]`: a generator.
+    pub(crate) layout: Option<Layout>,
+    /// `[mix]`: which generated agents become random or predictable movers.
+    #[serde(default)]
+    pub(crate) mix: Mix,
+    /// `[[agent]]`: explicit agents.
+    #[serde(default)]
+    pub(crate) agent: Vec<Entry>,
+    /// `[[obstacle]]`: static obstacles.
+    #[serde(default)]
+    pub(crate) obstacle: Vec<ObstacleEntry>,
+}
+
+fn default_steps() -> usize {
+    1000
+}
+
+/// Body and limits (radians, per second).
+#[derive(Deserialize, Clone, Copy)]
+#[serde(deny_unknown_fields, default)]
+pub(crate) struct Body {
+    pub(crate) radius: f64,
+    pub(crate) speed_min: f64,
+    pub(crate) speed_max: f64,
+    /// Holonomic robot (ORCA's): no turn-rate or acceleration limit (then the four limits
+    /// below must be left out).
+    pub(crate) holonomic: bool,
+    /// Motion in the xy-plane only (pitch fixed at 0).
+    pub(crate) planar: bool,
+    pub(crate) accel_max: Option<f64>,
+    pub(crate) yaw_rate_max: Option<f64>,
+    pub(crate) pitch_rate_max: Option<f64>,
+    pub(crate) pitch_max: Option<f64>,
+}
+
+impl Default for Body {
+    fn default() -> Self {
+        Self {
+            radius: 0.5,
+            speed_min: 0.0,
+            speed_max: 2.0,
+            holonomic: false,
+            planar: false,
+            accel_max: None,
+            yaw_rate_max: None,
+            pitch_rate_max: None,
+            pitch_max: None,
+        }
+    }
+}
+
+/// A generator: `kind` and its parameters (unused ones are rejected by validation).
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct Layout {
+    pub(crate) kind: String,
+    pub(crate) count: Option<usize>,
+    pub(crate) radius: Option<f64>,
+    pub(crate) flows: Option<usize>,
+    pub(crate) spacing: Option<f64>,
+    pub(crate) width: Option<f64>,
+    pub(crate) length: Option<f64>,
+    pub(crate) obstacles: Option<usize>,
+    pub(crate) obstacle_radius: Option<f64>,
+    pub(crate) box_fraction: Option<f64>,
+    pub(crate) density: Option<f64>,
+    /// Seed of the generator's own draws (independent of `config.seed`).
+    #[serde(default)]
+    pub(crate) seed: u64,
+}
+
+/// Turning generated agents into non-cooperative movers.
+#[derive(Deserialize, Clone, Default)]
+#[serde(deny_unknown_fields, default)]
+pub(crate) struct Mix {
+    pub(crate) random_fraction: f64,
+    pub(crate) predictable_fraction: f64,
+    /// `waypoints` (default: start → goal, then still) or `constant_velocity` (forever).
+    pub(crate) predictable_path: Option<String>,
+    /// Speed of the predictable movers (default: half of `agents.speed_max`).
+    pub(crate) predictable_speed: Option<f64>,
+}
+
+/// One explicit agent.
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct Entry {
+    /// `cooperative`, `random`, `constant_velocity` or `waypoints`.
+    pub(crate) kind: String,
+    #[serde(default)]
+    pub(crate) position: Option<[f64; 3]>,
+    pub(crate) goal: Option<[f64; 3]>,
+    pub(crate) velocity: Option<[f64; 3]>,
+    pub(crate) waypoints: Option<Vec<WaypointEntry>>,
+    /// Overrides `agents.radius`.
+    pub(crate) radius: Option<f64>,
+    #[serde(default)]
+    pub(crate) speed: Option<f64>,
+    /// Start yaw (rad); default: toward the goal.
+    pub(crate) yaw: Option<f64>,
+}
+
+/// A timed waypoint: absolute time (s, a multiple of `config.dt`) and position.
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct WaypointEntry {
+    pub(crate) t: f64,
+    pub(crate) position: [f64; 3],
+}
+
+/// One static obstacle: `sphere` (center, radius) or `aabb` (min, max).
+#[derive(Deserialize, Clone)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct ObstacleEntry {
+    pub(crate) kind: String,
+    pub(crate) center: Option<[f64; 3]>,
+    pub(crate) radius: Option<f64>,
+    pub(crate) min: Option<[f64; 3]>,
+    pub(crate) max: Option<[f64; 3]>,
+}

@@ -1,0 +1,192 @@
+//! Generators: a `[layout]` table turned into agents (and obstacles), then `[mix]` applied.
+
+use super::file::{Layout, Mix};
+use super::generators::{circle, crossing, fibonacci_sphere, shuffle, swarm};
+use crate::rng::{stream, Purpose};
+use crate::spec::{AgentSpec, TimedPoint};
+use intervade::{Limits, Vec3};
+use rand::RngExt;
+
+/// A located problem: (field, reason).
+pub(crate) type Problem = (String, String);
+
+fn need<T: Copy>(v: Option<T>, field: &str) -> Result<T, Problem> {
+    v.ok_or_else(|| (format!("layout.{field}"), "is required by this layout kind".to_string()))
+}
+
+fn positive(x: f64, field: &str) -> Result<f64, Problem> {
+    if !x.is_finite() {
+        return Err((format!("layout.{field}"), "must be finite (not NaN or infinite)".into()));
+    }
+    if x <= 0.0 {
+        return Err((format!("layout.{field}"), "must be positive".into()));
+    }
+    Ok(x)
+}
+
+/// Rejects parameters the kind does not use (a typo would otherwise be ignored).
+fn only(l: &Layout, allowed: &[&str]) -> Result<(), Problem> {
+    let given = [
+        ("count", l.count.is_some()),
+        ("radius", l.radius.is_some()),
+        ("flows", l.flows.is_some()),
+        ("spacing", l.spacing.is_some()),
+        ("width", l.width.is_some()),
+        ("length", l.length.is_some()),
+        ("obstacles", l.obstacles.is_some()),
+        ("obstacle_radius", l.obstacle_radius.is_some()),
+        ("box_fraction", l.box_fraction.is_some()),
+        ("density", l.density.is_some()),
+    ];
+    match given.iter().find(|(name, set)| *set && !allowed.contains(name)) {
+        Some((name, _)) => Err((format!("layout.{name}"), format!("is not a parameter of layout kind `{}`", l.kind))),
+        None => Ok(()),
+    }
+}
+
+/// The agents of a layout, with `radius` and `limits` from `[agents]`.
+pub(crate) fn generate(l: &Layout, radius: f64, limits: Limits, dt: f64) -> Result<Vec<AgentSpec>, Problem> {
+    let coop = |(s, g): (Vec3, Vec3)| AgentSpec::cooperative(s, g, radius, limits);
+    let pairs = |points: Vec<Vec3>| points.into_iter().map(|p| (p, p * -1.0)).map(coop).collect();
+    match l.kind.as_str() {
+        "sphere" => {
+            only(l, &["count", "radius"])?;
+            Ok(pairs(fibonacci_sphere(need(l.count, "count")?, positive(need(l.radius, "radius")?, "radius")?)))
+        }
+        "circle" => {
+            only(l, &["count", "radius"])?;
+            Ok(pairs(circle(need(l.count, "count")?, positive(need(l.radius, "radius")?, "radius")?)))
+        }
+        "crossing" => {
+            only(l, &["count", "flows", "spacing", "radius"])?;
+            let flows = need(l.flows, "flows")?;
+            if !(2..=8).contains(&flows) {
+                return Err(("layout.flows".into(), "must be within 2..=8".into()));
+            }
+            let spacing = positive(need(l.spacing, "spacing")?, "spacing")?;
+            if spacing <= 2.0 * radius {
+                return Err((
+                    "layout.spacing".into(),
+                    "must exceed 2 · agents.radius (agents would start in contact)".into(),
+                ));
+            }
+            let d = positive(need(l.radius, "radius")?, "radius")?;
+            Ok(crossing(need(l.count, "count")?, flows, spacing, d).into_iter().map(coop).collect())
+        }
+        "swarm" => {
+            only(l, &["count", "density"])?;
+            let (n, density) = (need(l.count, "count")?, positive(need(l.density, "density")?, "density")?);
+            let pitch = (1.0 / density).cbrt();
+            if pitch <= 2.0 * radius * 1.2 {
+                return Err((
+                    "layout.density".into(),
+                    "is too high for agents.radius (agents would start in contact)".into(),
+                ));
+            }
+            Ok(swarm(n, density, radius, l.seed).into_iter().map(coop).collect())
+        }
+        "obstacle_field" => {
+            only(l, &["count", "width", "length", "obstacles", "obstacle_radius", "box_fraction"])?;
+            obstacle_field(l, radius, limits)
+        }
+        "table1" => {
+            only(l, &[])?;
+            Ok(super::builtin::table1(dt))
+        }
+        other => Err((
+            "layout.kind".into(),
+            format!("unknown layout `{other}` (sphere, circle, crossing, swarm, obstacle_field, table1)"),
+        )),
+    }
+}
+
+/// `count` agents from x = −length/2 to +length/2, spread over `width` in y, through a field
+/// of seeded obstacles (spheres, or boxes for `box_fraction` of them) kept off the start and
+/// goal lines.
+fn obstacle_field(l: &Layout, radius: f64, limits: Limits) -> Result<Vec<AgentSpec>, Problem> {
+    let n = need(l.count, "count")?;
+    let (w, len) = (positive(need(l.width, "width")?, "width")?, positive(need(l.length, "length")?, "length")?);
+    let r_obs = positive(need(l.obstacle_radius, "obstacle_radius")?, "obstacle_radius")?;
+    let boxes = l.box_fraction.unwrap_or(0.0);
+    if !(0.0..=1.0).contains(&boxes) {
+        return Err(("layout.box_fraction".into(), "must be within [0, 1]".into()));
+    }
+    if n > 1 && w / (n - 1) as f64 <= 2.0 * radius {
+        return Err(("layout.width".into(), "is too small for count agents of agents.radius".into()));
+    }
+    let y = |k: usize| if n == 1 { 0.0 } else { -w / 2.0 + w * k as f64 / (n - 1) as f64 };
+    let mut out: Vec<AgentSpec> = (0..n)
+        .map(|k| {
+            AgentSpec::cooperative(Vec3::new(-len / 2.0, y(k), 0.0), Vec3::new(len / 2.0, y(k), 0.0), radius, limits)
+        })
+        .collect();
+    let mut rng = stream(l.seed, Purpose::Layout, 1, 0, 0);
+    let keep_off = len / 2.0 - 2.0 * r_obs - 4.0 * radius;
+    if keep_off <= 0.0 {
+        return Err(("layout.length".into(), "leaves no room for obstacles between start and goal lines".into()));
+    }
+    for _ in 0..l.obstacles.unwrap_or(0) {
+        let c = Vec3::new(rng.random_range(-keep_off..=keep_off), rng.random_range(-w / 2.0..=w / 2.0), 0.0);
+        if rng.random_bool(boxes) {
+            let h = Vec3::new(r_obs, r_obs, r_obs);
+            out.push(AgentSpec::aabb(c - h, c + h));
+        } else {
+            out.push(AgentSpec::sphere(c, r_obs));
+        }
+    }
+    Ok(out)
+}
+
+/// Turns `[mix]` fractions of the cooperative agents into random and predictable movers
+/// (chosen by a seeded shuffle).
+pub(crate) fn apply_mix(specs: &mut [AgentSpec], mix: &Mix, seed: u64, speed_max: f64, dt: f64) -> Result<(), Problem> {
+    for (name, f) in [("random_fraction", mix.random_fraction), ("predictable_fraction", mix.predictable_fraction)] {
+        if !(0.0..=1.0).contains(&f) {
+            return Err((format!("mix.{name}"), "must be within [0, 1]".into()));
+        }
+    }
+    if mix.random_fraction + mix.predictable_fraction > 1.0 {
+        return Err((
+            "mix.predictable_fraction".into(),
+            "random_fraction + predictable_fraction must be at most 1".into(),
+        ));
+    }
+    let speed = mix.predictable_speed.unwrap_or(speed_max / 2.0);
+    if !speed.is_finite() || speed <= 0.0 {
+        return Err(("mix.predictable_speed".into(), "must be positive and finite".into()));
+    }
+    let waypoints = match mix.predictable_path.as_deref() {
+        None | Some("waypoints") => true,
+        Some("constant_velocity") => false,
+        Some(other) => {
+            return Err((
+                "mix.predictable_path".into(),
+                format!("unknown path `{other}` (waypoints, constant_velocity)"),
+            ))
+        }
+    };
+    let mut coop: Vec<usize> = (0..specs.len()).filter(|&i| specs[i].goal.is_some()).collect();
+    shuffle(&mut coop, &mut stream(seed, Purpose::Layout, 2, 0, 0));
+    let n_random = (mix.random_fraction * coop.len() as f64).round() as usize;
+    let n_pred = ((mix.predictable_fraction * coop.len() as f64).round() as usize).min(coop.len() - n_random);
+    for &i in &coop[..n_random] {
+        let s = &specs[i];
+        specs[i] = AgentSpec::random(s.position, s.yaw, s.radius, s.limits);
+    }
+    for &i in &coop[n_random..n_random + n_pred] {
+        let s = &specs[i];
+        let goal = s.goal.unwrap_or(s.position);
+        let d = goal - s.position;
+        specs[i] = if waypoints {
+            // Arrive on a step boundary: the segment ends at a multiple of dt.
+            let steps = (d.norm() / (speed * dt)).ceil().max(1.0);
+            let points =
+                vec![TimedPoint { t: 0.0, position: s.position }, TimedPoint { t: steps * dt, position: goal }];
+            AgentSpec::waypoints(points, s.radius)
+        } else {
+            let v = if d.norm() > 0.0 { d * (speed / d.norm()) } else { Vec3::ZERO };
+            AgentSpec::constant_velocity(s.position, v, s.radius)
+        };
+    }
+    Ok(())
+}

@@ -1,0 +1,95 @@
+//! The façade: agents, goals, caps, read-back and the metrics' JSON keys.
+
+use intervade::Vec3;
+use intervade_sim::{holonomic, AgentSpec, MethodKind, SimConfig, Simulation};
+
+fn cluster(max_neighbours: usize) -> Simulation {
+    let config = SimConfig { max_neighbours, horizon: 0.25, ..SimConfig::default() };
+    let mut sim = Simulation::new(config).unwrap();
+    let l = holonomic(2.0, 0.125);
+    for k in 0..10 {
+        let p = Vec3::new(1.5 * k as f64, 0.0, 0.0);
+        sim.add_agent(AgentSpec::cooperative(p, p + Vec3::new(0.0, 10.0, 0.0), 0.5, l)).unwrap();
+    }
+    sim
+}
+
+#[test]
+fn neighbour_cap_hits_are_counted_not_hidden() {
+    // Neighbours 1.5 m apart within a 2 m reach: the inner agents have two, one is kept.
+    let mut capped = cluster(1);
+    let r = capped.step().unwrap();
+    assert!(r.neighbour_cap_hits > 0);
+    assert_eq!(capped.metrics().neighbour_cap_hits, r.neighbour_cap_hits);
+    let mut free = cluster(32);
+    assert_eq!(free.step().unwrap().neighbour_cap_hits, 0);
+}
+
+#[test]
+fn agents_reach_goals_and_metrics_say_so() {
+    let mut sim = cluster(32);
+    let m = sim.run(400).unwrap();
+    assert_eq!(m.reached, 10, "{m:#?}");
+    assert_eq!(m.reached_fraction, 1.0);
+    assert!(m.makespan_s >= 10.0 / 2.0, "10 m at 2 m/s takes at least 5 s");
+    assert!(m.path_ratio.unwrap() >= 1.0);
+    assert_eq!(m.steps, sim.steps_done());
+    assert!(sim.all_reached());
+    for a in sim.agents() {
+        assert!((a.state.position - a.goal.unwrap()).norm() <= sim.config().goal_tolerance);
+    }
+    // One trajectory per agent, one point per step plus the start.
+    assert!(sim.trajectories().iter().all(|t| t.len() == m.steps + 1));
+    assert_eq!(sim.series().min_separation_ratio.len(), m.steps);
+}
+
+#[test]
+fn goals_and_agents_are_checked() {
+    let mut sim = cluster(32);
+    let obstacle = sim.add_agent(AgentSpec::sphere(Vec3::new(0.0, 5.0, 0.0), 1.0)).unwrap();
+    assert!(sim.set_goal(obstacle, Vec3::ZERO).is_err(), "an obstacle has no goal");
+    let e = sim.set_goal(0, Vec3::new(f64::NAN, 0.0, 0.0)).unwrap_err();
+    assert_eq!(e.field, "agents[0].goal");
+    sim.set_goal(0, Vec3::new(0.0, -10.0, 0.0)).unwrap();
+    let e = sim.add_agent(AgentSpec::sphere(Vec3::ZERO, -1.0)).unwrap_err();
+    assert_eq!(e.to_string(), "agents[11].radius: must be non-negative");
+    sim.step().unwrap();
+    assert!(sim.add_agent(AgentSpec::sphere(Vec3::ZERO, 1.0)).is_err(), "no agent after the first step");
+}
+
+#[test]
+fn metrics_json_keys_are_the_documented_ones() {
+    let mut sim = cluster(32);
+    sim.run(3).unwrap();
+    let json = serde_json::to_value(sim.metrics()).unwrap();
+    for key in [
+        "method",
+        "scenario",
+        "agents",
+        "steps",
+        "collisions",
+        "guarantee_violations",
+        "min_separation_ratio",
+        "reached_fraction",
+        "reached",
+        "makespan_s",
+        "path_ratio",
+        "empty_free_set_steps",
+        "us_per_agent_step_median",
+        "us_per_agent_step_p99",
+        "wall_time_s",
+        "neighbour_cap_hits",
+    ] {
+        assert!(json.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(json["method"], "bisect");
+}
+
+#[test]
+fn method_names_round_trip() {
+    for m in MethodKind::ALL {
+        assert_eq!(m.name().parse::<MethodKind>().unwrap(), m);
+    }
+    assert_eq!("potential-field".parse::<MethodKind>().unwrap(), MethodKind::PotentialField);
+    assert!("telepathy".parse::<MethodKind>().is_err());
+}

@@ -1,0 +1,92 @@
+"""intervade: guaranteed collision avoidance for groups of 3D robots by interval analysis.
+
+For one robot (the *primary*) and the agents and obstacles around it (the *secondaries*),
+`decide` computes the set of next commands proved not to collide with anyone over the
+look-ahead horizon, and picks one by a strategy. `decide_batch` decides for many robots at
+once, in parallel. `Simulation`, `Scenario`, `simulate` and `compare` run the simulator.
+
+Frames and units: x, y horizontal, z up; SI units; angles in radians. A command is
+(speed, yaw, pitch). The three-valued inclusion result is `Inclusion.FREE` ("1", a proof),
+`Inclusion.UNDECIDED` ("[0,1]") or `Inclusion.COLLIDING` ("0").
+
+Everything here is implemented in Rust (`intervade._native`); `simulate`, `compare` and
+`SimResult` are thin Python helpers over `Scenario` and `Simulation`, and `intervade.plot`
+draws with matplotlib (`pip install "intervade[plot]"`).
+"""
+
+from __future__ import annotations
+
+from ._native import (
+    Agent,
+    AgentSpec,
+    AgentState,
+    Command,
+    CommandBox,
+    Config,
+    Decision,
+    Inclusion,
+    Interval,
+    IntervadeError,
+    Limits,
+    Metrics,
+    PavingCounts,
+    Scenario,
+    Secondary,
+    SecondaryResult,
+    Sector,
+    SensedState,
+    SimAgent,
+    SimConfig,
+    Simulation,
+    StepReport,
+    __version__,
+    decide,
+    decide_batch,
+)
+from . import _native
+from ._simulate import METHODS, SimResult, compare, metrics_table, simulate
+
+__all__ = [
+    "METHODS",
+    "Agent",
+    "AgentSpec",
+    "AgentState",
+    "Command",
+    "CommandBox",
+    "Config",
+    "Decision",
+    "Inclusion",
+    "Interval",
+    "IntervadeError",
+    "Limits",
+    "Metrics",
+    "PavingCounts",
+    "Scenario",
+    "Secondary",
+    "SecondaryResult",
+    "Sector",
+    "SensedState",
+    "SimAgent",
+    "SimConfig",
+    "SimResult",
+    "Simulation",
+    "StepReport",
+    "__version__",
+    "compare",
+    "decide",
+    "decide_batch",
+    "metrics_table",
+    "simulate",
+    "test_sector_sector",
+]
+
+
+
+def test_sector_sector(primary: Sector, secondary: Sector) -> Inclusion:
+    return _native.test_sector_sector(primary, secondary)
+
+
+# The native function's docstring; `__test__ = False` keeps pytest from collecting it as a
+# test in modules that import it by name.
+test_sector_sector.__doc__ = _native.test_sector_sector.__doc__
+test_sector_sector.__test__ = False  # type: ignore[attr-defined]

@@ -1,0 +1,921 @@
+"""Native part of intervade: guaranteed collision avoidance for groups of 3D robots by
+interval analysis. Import from `intervade`, not from here.
+
+Type stubs of the Rust module `intervade._native` (crates/intervade-py). Names, signatures
+and types are written by hand; docstrings are copied from the module by
+python/tools/sync_stub.py. python/tests/test_stubs.py fails on any difference.
+"""
+
+from os import PathLike
+from typing import (
+    Any,
+    Callable,
+    ClassVar,
+    Dict,
+    Iterable,
+    Iterator,
+    List,
+    Literal,
+    Optional,
+    Sequence,
+    Tuple,
+    Union,
+    overload,
+)
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+_Vec3 = Union[Sequence[float], npt.NDArray[Any]]
+_IntervalLike = Union["Interval", float, Tuple[float, float], Sequence[float], npt.NDArray[Any]]
+_BoxLike = Sequence[_IntervalLike]
+_Tuple3 = Tuple[float, float, float]
+_ArrayLike2 = Union[npt.ArrayLike, Sequence[Sequence[float]]]
+
+class IntervadeError(ValueError):
+    """An invalid value: a ValueError whose `field` (dotted path, e.g. "limits.speed_max") and `reason` (e.g. "must be non-negative") attributes say what was rejected and why; `file` is set (else None) for scenario files."""
+
+    field: str
+    reason: str
+    file: Optional[str]
+
+class Interval:
+    """A closed interval [lo, hi] of finite floats, lo <= hi. `Interval(x)` is the point [x, x].
+
+    Wherever the API takes an interval it also accepts a number (a point) or a pair (lo, hi).
+    Unpacks as `lo, hi = interval`.
+    """
+
+    def __init__(self, lo: float, hi: Optional[float] = None) -> None: ...
+    @property
+    def lo(self) -> float:
+        """Lower bound."""
+    @property
+    def hi(self) -> float:
+        """Upper bound."""
+    @property
+    def width(self) -> float:
+        """Width hi - lo (rounded up; exactly 0 for a point)."""
+    @property
+    def mid(self) -> float:
+        """Midpoint (always inside the interval)."""
+    def contains(self, x: float) -> bool:
+        """Whether `x` lies in [lo, hi]."""
+    def __iter__(self) -> Iterator[float]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class Inclusion:
+    """The three-valued result of an inclusion test (the report's notation as `str()`):
+    `FREE` is "1" (no command of the box can collide: a proof), `COLLIDING` is "0" (complete
+    overlap / every command collides), `UNDECIDED` is "[0,1]" (partial, or not decided).
+    """
+
+    FREE: ClassVar["Inclusion"]
+    UNDECIDED: ClassVar["Inclusion"]
+    COLLIDING: ClassVar["Inclusion"]
+    @staticmethod
+    def parse(text: str) -> "Inclusion":
+        """The value written in the report's notation: "1", "[0,1]" or "0"."""
+    @property
+    def is_free(self) -> bool:
+        """Whether this is the proof "1"."""
+    def and_(self, other: "Inclusion") -> "Inclusion":
+        """Conjunction over several secondaries: FREE only if both are, COLLIDING if either is."""
+    def __str__(self) -> str: ...
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __int__(self) -> int: ...
+
+class Limits:
+    """Kinematic limits of a 3D unicycle: speed range (m/s), acceleration (m/s²), yaw and pitch
+    rates (rad/s), greatest |pitch| (rad). pitch_rate_max = 0 keeps the elevation fixed (the
+    report's case); a rate with rate·dt >= pi makes the yaw range a full turn (holonomic).
+    """
+
+    def __init__(
+        self,
+        speed_min: float,
+        speed_max: float,
+        accel_max: float,
+        yaw_rate_max: float,
+        pitch_rate_max: float = 0.0,
+        pitch_max: float = 0.0,
+    ) -> None: ...
+    @staticmethod
+    def holonomic(speed_max: float, dt: float) -> "Limits":
+        """Limits of a holonomic robot (like ORCA's) in the unicycle model: any speed in
+        [0, speed_max] and any heading one step `dt` away.
+        """
+    @property
+    def speed_min(self) -> float:
+        """Least speed (m/s)."""
+    @property
+    def speed_max(self) -> float:
+        """Greatest speed (m/s)."""
+    @property
+    def accel_max(self) -> float:
+        """Greatest speed change per second (m/s²)."""
+    @property
+    def yaw_rate_max(self) -> float:
+        """Greatest yaw rate (rad/s)."""
+    @property
+    def pitch_rate_max(self) -> float:
+        """Greatest pitch rate (rad/s)."""
+    @property
+    def pitch_max(self) -> float:
+        """Greatest |pitch| (rad)."""
+    def __eq__(self, other: object) -> bool: ...
+
+class AgentState:
+    """The state of an agent: position (m), speed (m/s, >= 0), yaw and pitch (rad)."""
+
+    def __init__(self, position: _Vec3, speed: float = 0.0, yaw: float = 0.0, pitch: float = 0.0) -> None: ...
+    @property
+    def position(self) -> _Tuple3:
+        """Position (x, y, z) in metres."""
+    @property
+    def speed(self) -> float:
+        """Speed (m/s)."""
+    @property
+    def yaw(self) -> float:
+        """Yaw (rad) from +x toward +y."""
+    @property
+    def pitch(self) -> float:
+        """Pitch (rad) from the xy-plane toward +z."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Agent:
+    """The agent that decides (the primary): its state, limits and body radius (m)."""
+
+    def __init__(self, state: AgentState, limits: Limits, radius: float) -> None: ...
+    @property
+    def state(self) -> AgentState:
+        """Current state."""
+    @property
+    def limits(self) -> Limits:
+        """Kinematic limits."""
+    @property
+    def radius(self) -> float:
+        """Body radius (m)."""
+    def admissible(self, dt: float) -> "CommandBox":
+        """The admissible command box U over one step `dt` (s)."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Command:
+    """A command (speed m/s, yaw rad, pitch rad) held over a step. Unpacks as
+    `speed, yaw, pitch = command`.
+    """
+
+    def __init__(self, speed: float, yaw: float, pitch: float = 0.0) -> None: ...
+    @staticmethod
+    def toward(start: _Vec3, goal: _Vec3, speed_max: float, dt: float) -> "Command":
+        """The command that reaches `goal` from `start` in a straight line at up to `speed_max`,
+        arriving (not overshooting) within a step `dt`.
+        """
+    @staticmethod
+    def from_velocity(velocity: _Vec3) -> "Command":
+        """The command whose velocity is `velocity` (yaw 0 for a vertical or null velocity)."""
+    @property
+    def speed(self) -> float:
+        """Speed (m/s)."""
+    @property
+    def yaw(self) -> float:
+        """Yaw (rad)."""
+    @property
+    def pitch(self) -> float:
+        """Pitch (rad)."""
+    def velocity(self) -> _Tuple3:
+        """Velocity speed · d(yaw, pitch) as (vx, vy, vz)."""
+    def __iter__(self) -> Iterator[float]: ...
+    def __eq__(self, other: object) -> bool: ...
+
+class CommandBox:
+    """A box of commands [speed] x [yaw] x [pitch]: the admissible box U and its sub-boxes. Yaw
+    is unwrapped (span at most 2 pi); pitch within [-pi/2, pi/2]; speed >= 0.
+    """
+
+    def __init__(self, speed: _IntervalLike, yaw: _IntervalLike, pitch: Optional[_IntervalLike] = None) -> None: ...
+    @staticmethod
+    def admissible(state: AgentState, limits: Limits, dt: float) -> "CommandBox":
+        """The admissible box U of an agent in `state` with `limits` over one step `dt`."""
+    @staticmethod
+    def point(command: Command) -> "CommandBox":
+        """The degenerate box of one command."""
+    @property
+    def speed(self) -> Interval:
+        """Speeds (m/s)."""
+    @property
+    def yaw(self) -> Interval:
+        """Yaws (rad)."""
+    @property
+    def pitch(self) -> Interval:
+        """Pitches (rad)."""
+    def contains(self, command: Command) -> bool:
+        """Whether `command` lies in the box (yaw compared modulo 2 pi)."""
+    def clamp(self, command: Command) -> Command:
+        """The command of the box closest to `command`, dimension by dimension."""
+    def center(self) -> Command:
+        """The command at the box's centre."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Sector:
+    """A spherical sector { origin + r·d(yaw, pitch) : r in [range], yaw in [yaw], pitch in
+    [pitch] }: the seed report's interval in space (end positions of a command box).
+    """
+
+    def __init__(
+        self, origin: _Vec3, range: _IntervalLike, yaw: _IntervalLike, pitch: Optional[_IntervalLike] = None
+    ) -> None: ...
+    @staticmethod
+    def of_commands(origin: _Vec3, box: CommandBox, dt: float) -> "Sector":
+        """End positions after `dt` of the commands of `box` from `origin` (range = speed·dt)."""
+    @property
+    def origin(self) -> _Tuple3:
+        """Apex (x, y, z)."""
+    @property
+    def range(self) -> Interval:
+        """Ranges (m)."""
+    @property
+    def yaw(self) -> Interval:
+        """Yaws (rad)."""
+    @property
+    def pitch(self) -> Interval:
+        """Pitches (rad)."""
+    def __eq__(self, other: object) -> bool: ...
+
+class SensedState:
+    """What is known of another agent's state: every quantity may be an interval (bounded
+    sensing error). `position` is 3 intervals or numbers; speed, yaw and pitch are intervals
+    or numbers.
+    """
+
+    def __init__(
+        self, position: _BoxLike, speed: _IntervalLike, yaw: _IntervalLike, pitch: Optional[_IntervalLike] = None
+    ) -> None: ...
+    @staticmethod
+    def exact(state: AgentState) -> "SensedState":
+        """The state known exactly (degenerate intervals)."""
+    @property
+    def position(self) -> Tuple[Interval, Interval, Interval]:
+        """Position box (x, y, z intervals)."""
+    @property
+    def speed(self) -> Interval:
+        """Speed interval."""
+    @property
+    def yaw(self) -> Interval:
+        """Yaw interval."""
+    @property
+    def pitch(self) -> Interval:
+        """Pitch interval."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Secondary:
+    """Another agent or obstacle the primary must avoid. Build one with a static method:
+    `sphere`, `aabb`, `constant_velocity`, `waypoints`, `random`, `cooperative`.
+    """
+
+    @staticmethod
+    def sphere(center: _Vec3, radius: float) -> "Secondary":
+        """A static sphere: centre (x, y, z) and radius (m)."""
+    @staticmethod
+    def aabb(min: _Vec3, max: _Vec3) -> "Secondary":
+        """A static axis-aligned box between corners `min` and `max`."""
+    @staticmethod
+    def constant_velocity(
+        position: Union[_Vec3, _BoxLike], velocity: Union[_Vec3, _BoxLike], radius: float
+    ) -> "Secondary":
+        """A mover with constant velocity. `position` and `velocity` are each 3 numbers or 3
+        intervals (sensing bounds): q(t) in [q0] + t·[v].
+        """
+    @staticmethod
+    def waypoints(points: Iterable[Tuple[float, _Vec3]], radius: float, tolerance: float = 0.0) -> "Secondary":
+        """A mover along timed waypoints `[(t, (x, y, z)), ...]` (t in s from now, strictly
+        increasing), each position known within `tolerance` (m, per axis). It stays put
+        before the first and after the last.
+        """
+    @staticmethod
+    def random(state: Union[AgentState, SensedState], limits: Limits, dt: float, radius: float) -> "Secondary":
+        """A random mover: anything its `limits` allow from `state` (an AgentState, or a
+        SensedState with intervals), changing command every `dt` (s).
+        """
+    @staticmethod
+    def cooperative(
+        state: Union[AgentState, SensedState],
+        limits: Limits,
+        dt: float,
+        radius: float,
+        shared: Optional[Command] = None,
+    ) -> "Secondary":
+        """A cooperative neighbour: a random mover that may have shared the command it chose
+        for this step (`shared`); it is then predictable over the first step.
+        """
+    @property
+    def kind(self) -> str:
+        """The type: "sphere", "aabb", "constant_velocity", "waypoints", "random" or
+        "cooperative".
+        """
+    @property
+    def radius(self) -> float:
+        """Radius (m), added to the primary's."""
+    def bounds(self, horizon: float) -> Tuple[Interval, Interval, Interval]:
+        """A box (3 intervals) holding every position over [0, horizon]: the secondary's
+        space-time bound (radius not included).
+        """
+
+class Config:
+    """Settings of a decision (keyword-only): method "seed" | "bisect" | "paving" with its
+    parameters (`steps` per dimension for seed and bisect; `eps` and `max_boxes` for paving),
+    `strategy` ("goal_directed", "fastest", "least_change", "most_clearance"), `fallback`
+    ("max_clearance", "brake") when nothing is proved free, step `dt` (s), look-ahead
+    `horizon` >= dt (s; None: dt), `margin` (m) added to the radii, `time_slices` per
+    inclusion test, candidate `grid` per dimension.
+    """
+
+    def __init__(
+        self,
+        *,
+        method: str = "bisect",
+        steps: Tuple[int, int, int] = (10, 10, 10),
+        eps: float = 0.05,
+        max_boxes: int = 256,
+        strategy: str = "goal_directed",
+        fallback: str = "max_clearance",
+        dt: float = 0.125,
+        horizon: Optional[float] = None,
+        margin: float = 0.0,
+        time_slices: int = 4,
+        grid: int = 5,
+    ) -> None: ...
+    @property
+    def method(self) -> str:
+        """"seed", "bisect" or "paving"."""
+    @property
+    def steps(self) -> Tuple[int, int, int]:
+        """Bisections per dimension (speed, yaw, pitch) for seed and bisect."""
+    @property
+    def eps(self) -> float:
+        """Smallest paving box width relative to U's."""
+    @property
+    def max_boxes(self) -> int:
+        """Most boxes a paving tests."""
+    @property
+    def strategy(self) -> str:
+        """Choice among proved-free commands."""
+    @property
+    def fallback(self) -> str:
+        """Choice when nothing is proved free."""
+    @property
+    def dt(self) -> float:
+        """Step (s)."""
+    @property
+    def horizon(self) -> float:
+        """Look-ahead (s)."""
+    @property
+    def margin(self) -> float:
+        """Extra distance added to the sum of radii (m)."""
+    @property
+    def time_slices(self) -> int:
+        """Time slices per inclusion test."""
+    @property
+    def grid(self) -> int:
+        """Candidates per dimension of the grid over U (seed, bisect)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The settings as keyword arguments of `Config`."""
+    def replace(self, **changes: Any) -> "Config":
+        """A copy with some settings changed (same keywords as `Config`)."""
+    def __eq__(self, other: object) -> bool: ...
+
+class SecondaryResult:
+    """The outcome for one secondary: `test` of the whole admissible box U (of the preferred
+    command on the fast path) and the collision box J (seed, bisect): commands outside it are
+    free of this secondary; None means all of U is.
+    """
+
+    @property
+    def test(self) -> Inclusion:
+        """Inclusion test of U (or of the preferred command on the fast path)."""
+    @property
+    def collision_box(self) -> Optional[CommandBox]:
+        """Collision box J, or None."""
+
+class PavingCounts:
+    """Counts of a paving: proved-free boxes kept (`free`) and lost for lack of room
+    (`free_dropped`), boxes where every command collides, boxes left undecided, boxes tested.
+    """
+
+    @property
+    def free(self) -> int:
+        """Proved-free boxes kept."""
+    @property
+    def free_dropped(self) -> int:
+        """Proved-free boxes that did not fit (lost, never unsound)."""
+    @property
+    def colliding(self) -> int:
+        """Boxes where every command collides."""
+    @property
+    def undecided(self) -> int:
+        """Boxes left undecided."""
+    @property
+    def tested(self) -> int:
+        """Boxes tested."""
+
+class Decision:
+    """The chosen command and how it was chosen.
+
+    `command` is in the method's free set when `proved_free` (a proof for bisect and paving);
+    `fallback` names the fallback ("max_clearance" or "brake") when nothing was proved free,
+    else None; `preferred_free` says the preferred command itself was proved free (the fast
+    path: no free set computed). `results` has one entry per secondary; `free_boxes` lists
+    the paving's proved-free boxes (empty for other methods).
+    """
+
+    @property
+    def command(self) -> Command:
+        """The command to apply for the next step."""
+    @property
+    def proved_free(self) -> bool:
+        """Whether `command` lies in the method's free set."""
+    @property
+    def fallback(self) -> Optional[str]:
+        """The fallback used ("max_clearance" or "brake"), or None."""
+    @property
+    def admissible(self) -> CommandBox:
+        """The admissible box U."""
+    @property
+    def tests(self) -> int:
+        """Inclusion tests run."""
+    @property
+    def preferred_free(self) -> bool:
+        """Whether the preferred command was proved free outright (fast path)."""
+    @property
+    def results(self) -> List[SecondaryResult]:
+        """One result per secondary, in order."""
+    @property
+    def free_boxes(self) -> List[CommandBox]:
+        """Proved-free boxes of the paving (empty for seed and bisect)."""
+    @property
+    def paving(self) -> Optional[PavingCounts]:
+        """Paving counts (None for seed and bisect)."""
+
+def decide(
+    agent: Agent,
+    preferred: Command,
+    secondaries: Iterable[Secondary],
+    config: Optional[Config] = None,
+    *,
+    cost: Optional[Callable[[Command], float]] = None,
+) -> Decision:
+    """Chooses the next command of `agent` (the core's `decide`, or `decide_with` when `cost`
+    is given).
+
+    `preferred` is the command it would take with nobody around (e.g. `Command.toward` its
+    goal); `secondaries` are the agents and obstacles around it; `config` defaults to
+    `Config()`. `cost`, if given, is a callable `cost(command: Command) -> float` scoring
+    candidate commands of the free set (lower is better) in place of `config.strategy`; it is
+    called with the GIL held and exceptions it raises propagate.
+    """
+
+def test_sector_sector(primary: Sector, secondary: Sector) -> Inclusion:
+    """The seed report's geometric inclusion test between two sectors (Table 1): FREE (no
+    overlap), UNDECIDED (partial) or COLLIDING (one inside the other). Only for sectors in a
+    common horizontal plane (pitch 0, same origin height), else ValueError on sector.pitch;
+    end positions only, no radii: not claimed sound (use `decide` for guarantees).
+    """
+
+@overload
+def decide_batch(
+    states: _ArrayLike2,
+    limits: Limits,
+    config: Optional[Config] = None,
+    *,
+    radius: float = 0.5,
+    secondaries: Optional[Iterable[Secondary]] = None,
+    preferred: Optional[_ArrayLike2] = None,
+    mutual: bool = True,
+    return_flags: Literal[False] = False,
+) -> npt.NDArray[np.float64]:
+    """Decides the next command of N agents at once, in parallel, with the GIL released.
+
+    `states` is an (N, k) array (float64; float32, ints or nested lists are converted), one
+    row per agent, columns:
+
+    - k = 6: x, y, z (m), speed (m/s), yaw, pitch (rad); radius is `radius`, preferred
+      command is `preferred` if given, else the current (speed, yaw, pitch);
+    - k = 7: the same and the agent's radius (m);
+    - k = 10: the same and its goal x, y, z: the preferred command is `Command.toward` the
+      goal at `limits.speed_max`.
+
+    Every agent has `limits`. Each row decides against `secondaries` (shared obstacles or
+    movers) and, if `mutual`, against every other row as a random mover (anything its limits
+    allow: sound whatever the others do). `config` defaults to `Config()`; a user-defined
+    cost is not available here (it would need the GIL): use `decide(..., cost=...)`.
+
+    Returns an (N, 3) float64 array of commands (speed, yaw, pitch); with `return_flags`,
+    a tuple (commands, proved_free (N,) bool, fallback (N,) bool).
+    """
+@overload
+def decide_batch(
+    states: _ArrayLike2,
+    limits: Limits,
+    config: Optional[Config] = None,
+    *,
+    radius: float = 0.5,
+    secondaries: Optional[Iterable[Secondary]] = None,
+    preferred: Optional[_ArrayLike2] = None,
+    mutual: bool = True,
+    return_flags: Literal[True],
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.bool_], npt.NDArray[np.bool_]]:
+    """Decides the next command of N agents at once, in parallel, with the GIL released.
+
+    `states` is an (N, k) array (float64; float32, ints or nested lists are converted), one
+    row per agent, columns:
+
+    - k = 6: x, y, z (m), speed (m/s), yaw, pitch (rad); radius is `radius`, preferred
+      command is `preferred` if given, else the current (speed, yaw, pitch);
+    - k = 7: the same and the agent's radius (m);
+    - k = 10: the same and its goal x, y, z: the preferred command is `Command.toward` the
+      goal at `limits.speed_max`.
+
+    Every agent has `limits`. Each row decides against `secondaries` (shared obstacles or
+    movers) and, if `mutual`, against every other row as a random mover (anything its limits
+    allow: sound whatever the others do). `config` defaults to `Config()`; a user-defined
+    cost is not available here (it would need the GIL): use `decide(..., cost=...)`.
+
+    Returns an (N, 3) float64 array of commands (speed, yaw, pitch); with `return_flags`,
+    a tuple (commands, proved_free (N,) bool, fallback (N,) bool).
+    """
+def _batch_rust_seconds(
+    states: _ArrayLike2,
+    limits: Limits,
+    config: Optional[Config] = None,
+    *,
+    radius: float = 0.5,
+    secondaries: Optional[Iterable[Secondary]] = None,
+    preferred: Optional[_ArrayLike2] = None,
+    mutual: bool = True,
+    repeats: int = 5,
+) -> List[float]:
+    """Benchmark entry point: reads and copies the arguments once (as `decide_batch` does), then
+    runs the batch `repeats` times in Rust only (row conversion and decisions, the same code as
+    `decide_batch`) and returns each run's wall time (s): no Python object is touched in the
+    timed part. Same arguments as `decide_batch`.
+    """
+
+class SimConfig:
+    """Settings of a simulation run, keyword arguments with the scenario files' names (see
+    docs/scenarios.md): dt, horizon, margin, method ("seed", "bisect", "paving", "orca",
+    "potential-field", "straight"), strategy, seed, max_rounds, max_neighbours,
+    goal_tolerance, record_trajectories, and the tables interval={steps, eps, max_boxes,
+    grid, fallback, time_slices}, potential={range, gain}, noise={position, velocity,
+    delay_steps} as dicts (missing keys keep their defaults). Unknown names are rejected.
+    """
+
+    def __init__(self, **fields: Any) -> None: ...
+    @property
+    def dt(self) -> float:
+        """Step (s)."""
+    @property
+    def horizon(self) -> float:
+        """Look-ahead of the interval methods, time horizon of ORCA (s)."""
+    @property
+    def margin(self) -> float:
+        """Extra distance added to the sum of radii by the interval methods (m)."""
+    @property
+    def method(self) -> str:
+        """Method of the controlled agents."""
+    @property
+    def strategy(self) -> str:
+        """Choice among proved-free commands (interval methods)."""
+    @property
+    def seed(self) -> int:
+        """Seed of every random stream."""
+    @property
+    def max_rounds(self) -> int:
+        """Cap on priority rounds of the cooperative protocol per step."""
+    @property
+    def max_neighbours(self) -> int:
+        """Most neighbours given to one decision."""
+    @property
+    def goal_tolerance(self) -> float:
+        """Distance (m) within which a goal counts as reached."""
+    @property
+    def record_trajectories(self) -> bool:
+        """Whether every position of every step is recorded."""
+    @property
+    def interval(self) -> Dict[str, Any]:
+        """Interval-method parameters as a dict."""
+    @property
+    def potential(self) -> Dict[str, Any]:
+        """Potential-field parameters as a dict."""
+    @property
+    def noise(self) -> Dict[str, Any]:
+        """Sensing noise as a dict."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Every setting as a dict (the keyword arguments of `SimConfig`)."""
+    def replace(self, **changes: Any) -> "SimConfig":
+        """A copy with some settings changed; nested dicts (interval, potential, noise) are
+        merged key by key.
+        """
+    def __eq__(self, other: object) -> bool: ...
+
+class AgentSpec:
+    """What is added to a simulation. Build one with a static method: `cooperative` (runs the
+    run's method toward its goal), `random`, `constant_velocity`, `waypoints`, `sphere`,
+    `aabb`. Its kind is one word: "cooperative", "random", "constant_velocity",
+    "waypoints", "sphere" or "aabb".
+    """
+
+    @staticmethod
+    def cooperative(position: _Vec3, goal: _Vec3, radius: float, limits: Limits) -> "AgentSpec":
+        """A cooperative agent at rest at `position` heading toward `goal`."""
+    @staticmethod
+    def random(position: _Vec3, yaw: float, radius: float, limits: Limits) -> "AgentSpec":
+        """A random mover starting at `position` with speed `limits.speed_min`, yaw `yaw`."""
+    @staticmethod
+    def constant_velocity(position: _Vec3, velocity: _Vec3, radius: float) -> "AgentSpec":
+        """A mover at constant `velocity` from `position`."""
+    @staticmethod
+    def waypoints(points: Iterable[Tuple[float, _Vec3]], radius: float) -> "AgentSpec":
+        """A mover along timed waypoints `[(t, (x, y, z)), ...]` (absolute simulation times,
+        multiples of dt); it starts at the first.
+        """
+    @staticmethod
+    def sphere(center: _Vec3, radius: float) -> "AgentSpec":
+        """A static sphere obstacle."""
+    @staticmethod
+    def aabb(min: _Vec3, max: _Vec3) -> "AgentSpec":
+        """A static axis-aligned box obstacle between corners `min` and `max`."""
+    @property
+    def kind(self) -> str:
+        """"cooperative", "random", "constant_velocity", "waypoints", "sphere" or "aabb"."""
+    @property
+    def position(self) -> _Tuple3:
+        """Start position (x, y, z); a box obstacle's centre."""
+    @property
+    def speed(self) -> float:
+        """Start speed (m/s)."""
+    @property
+    def yaw(self) -> float:
+        """Start yaw (rad)."""
+    @property
+    def pitch(self) -> float:
+        """Start pitch (rad)."""
+    @property
+    def radius(self) -> float:
+        """Body radius (m)."""
+    @property
+    def limits(self) -> Limits:
+        """Kinematic limits."""
+    @property
+    def goal(self) -> Optional[_Tuple3]:
+        """Goal (x, y, z) of a cooperative agent, else None."""
+    @property
+    def aabb_corners(self) -> Optional[Tuple[_Tuple3, _Tuple3]]:
+        """Corners (min, max) of a box obstacle, else None."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Every field as a dict (the simulator's serde form)."""
+    def __eq__(self, other: object) -> bool: ...
+
+class SimAgent:
+    """An agent as the simulation holds it (a snapshot; read with `Simulation.agents`)."""
+
+    @property
+    def id(self) -> int:
+        """Its id (index, in order of `add_agent`)."""
+    @property
+    def kind(self) -> str:
+        """"cooperative", "random", "constant_velocity", "waypoints", "sphere" or "aabb"."""
+    @property
+    def state(self) -> AgentState:
+        """State now: position, and the speed, yaw and pitch of the last command."""
+    @property
+    def radius(self) -> float:
+        """Body radius (m)."""
+    @property
+    def limits(self) -> Limits:
+        """Kinematic limits."""
+    @property
+    def goal(self) -> Optional[_Tuple3]:
+        """Goal (cooperative agents), else None."""
+    @property
+    def start(self) -> _Tuple3:
+        """Start position."""
+    @property
+    def speed_bound(self) -> float:
+        """Greatest speed it can have (used by the broad phase)."""
+    @property
+    def reached_at(self) -> Optional[float]:
+        """Time (s) at which it first reached its goal, else None."""
+    @property
+    def path_length(self) -> float:
+        """Path length travelled so far (m)."""
+    @property
+    def path_length_at_reach(self) -> Optional[float]:
+        """Path length when it reached its goal (m), else None."""
+    @property
+    def last_command(self) -> Optional[Command]:
+        """Command applied during the last step, else None."""
+    @property
+    def last_proved_free(self) -> bool:
+        """Whether that command was proved free (interval methods)."""
+    @property
+    def aabb_corners(self) -> Optional[Tuple[_Tuple3, _Tuple3]]:
+        """Corners (min, max) of a box obstacle, else None."""
+
+class StepReport:
+    """What one step did: its index, the time at its end (s), priority rounds used, new
+    collision episodes, guarantee violations (0 expected for bisect and paving), least
+    separation ratio (None if no pair was within range), fallbacks, neighbour-cap hits and
+    wall time (s).
+    """
+
+    @property
+    def step(self) -> int:
+        """Index of the step just done (0-based)."""
+    @property
+    def time(self) -> float:
+        """Simulation time at its end (s)."""
+    @property
+    def rounds(self) -> int:
+        """Priority rounds of the cooperative protocol used."""
+    @property
+    def collisions(self) -> int:
+        """New collision episodes."""
+    @property
+    def guarantee_violations(self) -> int:
+        """Pair-steps in collision with a proved-free cooperative command."""
+    @property
+    def min_separation_ratio(self) -> Optional[float]:
+        """Least separation ratio during the step, else None."""
+    @property
+    def fallbacks(self) -> int:
+        """Decisions that used the fallback."""
+    @property
+    def neighbour_cap_hits(self) -> int:
+        """Decisions whose neighbour list was capped."""
+    @property
+    def wall_time_s(self) -> float:
+        """Wall time of the step (s)."""
+
+class Metrics:
+    """Summary of a run (DESIGN §7); `to_dict()` gives the simulator's JSON form."""
+
+    @property
+    def method(self) -> str:
+        """Method of the controlled agents."""
+    @property
+    def scenario(self) -> str:
+        """Scenario name (empty for a simulation built by hand)."""
+    @property
+    def agents(self) -> int:
+        """Moving agents (obstacles excluded)."""
+    @property
+    def steps(self) -> int:
+        """Steps run."""
+    @property
+    def collisions(self) -> int:
+        """Collision episodes (a pair with a cooperative agent closer than the sum of radii)."""
+    @property
+    def guarantee_violations(self) -> int:
+        """Pair-steps in collision while a proved-free command was applied (0 expected for bisect and paving)."""
+    @property
+    def min_separation_ratio(self) -> Optional[float]:
+        """Least distance / (rho_i + rho_j) over pairs and time, else None."""
+    @property
+    def reached_fraction(self) -> float:
+        """Fraction of cooperative agents that reached their goal."""
+    @property
+    def reached(self) -> int:
+        """Cooperative agents that reached their goal."""
+    @property
+    def makespan_s(self) -> float:
+        """Time (s) at which the last agent that reached its goal reached it."""
+    @property
+    def path_ratio(self) -> Optional[float]:
+        """Mean path length / straight-line length over agents that reached, else None."""
+    @property
+    def empty_free_set_steps(self) -> int:
+        """Agent-steps whose decision used the fallback (empty free set)."""
+    @property
+    def us_per_agent_step_median(self) -> float:
+        """Median time of one agent's decision (µs)."""
+    @property
+    def us_per_agent_step_p99(self) -> float:
+        """99th percentile of one agent's decision time (µs)."""
+    @property
+    def wall_time_s(self) -> float:
+        """Wall time of the run's steps (s)."""
+    @property
+    def neighbour_cap_hits(self) -> int:
+        """Agent-steps whose neighbour list was capped."""
+    @property
+    def rounds_max(self) -> int:
+        """Most priority rounds used in one step."""
+    @property
+    def rounds_mean(self) -> float:
+        """Mean priority rounds per step."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Every field as a dict (the simulator's JSON keys)."""
+    def without_timings(self) -> "Metrics":
+        """The metrics with the timing fields (median, p99, wall time) zeroed: what determinism
+        checks compare.
+        """
+    def __eq__(self, other: object) -> bool: ...
+
+class Simulation:
+    """A simulation in the RVO2 style: add agents, then step (or run), and read back states,
+    trajectories, per-step series and metrics. Steps release the GIL and decide in parallel.
+    """
+
+    def __init__(self, config: Optional[SimConfig] = None) -> None: ...
+    def add_agent(self, spec: AgentSpec) -> int:
+        """Adds an agent (validated) before the first step; returns its id."""
+    def set_goal(self, id: int, goal: _Vec3) -> None:
+        """Sets the goal of a cooperative agent."""
+    def set_scenario_name(self, name: str) -> None:
+        """Name reported as `Metrics.scenario`."""
+    def step(self) -> StepReport:
+        """One step: sense, decide (in parallel rounds), move, account."""
+    def run(self, max_steps: int) -> Metrics:
+        """Steps until every cooperative agent has reached its goal, or `max_steps` steps;
+        returns the metrics.
+        """
+    def all_reached(self) -> bool:
+        """Whether every cooperative agent has reached its goal (False if there is none)."""
+    @property
+    def agents(self) -> List[SimAgent]:
+        """Every agent (snapshots), by id."""
+    @property
+    def config(self) -> SimConfig:
+        """The configuration."""
+    @property
+    def time(self) -> float:
+        """Simulation time (s)."""
+    @property
+    def steps_done(self) -> int:
+        """Steps done."""
+    def states(self) -> npt.NDArray[np.float64]:
+        """States as an (agents, 6) array: x, y, z, speed, yaw, pitch (the first columns of
+        `decide_batch`'s states).
+        """
+    def positions(self) -> npt.NDArray[np.float64]:
+        """Positions as an (agents, 3) array."""
+    def radii(self) -> npt.NDArray[np.float64]:
+        """Radii as an (agents,) array."""
+    def trajectories(self) -> npt.NDArray[np.float64]:
+        """Positions at the start and after each step, as a (steps + 1, agents, 3) array (only
+        the start if trajectories are not recorded).
+        """
+    def series(self) -> Dict[str, npt.NDArray[Any]]:
+        """Per-step series as a dict of (steps,) arrays: min_separation_ratio (NaN where no pair
+        was within range), mean_decision_us, wall_time_s, rounds, collisions, fallbacks.
+        """
+    def metrics(self) -> Metrics:
+        """The summary so far."""
+
+class Scenario:
+    """A scenario: settings, agents and a step budget, from a standard name (`Scenario.BUILTIN`)
+    or a TOML file (fields in docs/scenarios.md), validated on load.
+    """
+
+    BUILTIN: ClassVar[Tuple[str, ...]]
+    @staticmethod
+    def load(name_or_path: Union[str, "PathLike[str]"]) -> "Scenario":
+        """A standard scenario by name, else a TOML file at that path."""
+    @staticmethod
+    def parse(text: str, file: str = "<string>") -> "Scenario":
+        """Parses and validates TOML text; `file` names it in errors."""
+    @staticmethod
+    def builtin_text(name: str) -> Optional[str]:
+        """The embedded TOML text of a standard scenario, else None."""
+    @property
+    def name(self) -> str:
+        """Short name, reported in the metrics."""
+    @property
+    def description(self) -> str:
+        """One line on what it shows."""
+    @property
+    def file(self) -> str:
+        """Where it was read from."""
+    @property
+    def config(self) -> SimConfig:
+        """Run settings."""
+    @property
+    def agents(self) -> List[AgentSpec]:
+        """Agents, obstacles included, in id order."""
+    @property
+    def max_steps(self) -> int:
+        """Step budget of a run."""
+    def replace(
+        self,
+        *,
+        config: Optional[SimConfig] = None,
+        agents: Optional[Sequence[AgentSpec]] = None,
+        max_steps: Optional[int] = None,
+        name: Optional[str] = None,
+    ) -> "Scenario":
+        """A copy with its settings, agents, step budget or name replaced."""
+    def simulation(self) -> Simulation:
+        """A simulation with this scenario's settings and agents, not yet stepped."""

@@ -1,0 +1,133 @@
+"""One decision: the core README's case, paving boxes, strategies, fallbacks, and the
+user-defined strategy (a Python cost over candidate commands)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import intervade as iv
+
+LIM = iv.Limits(0.0, 2.0, 4.0, 1.5, 0.0, 0.0)
+ROBOT = iv.Agent(iv.AgentState((0, 0, 0), 1.0, 0.0, 0.0), LIM, 0.5)
+
+
+def readme_case():
+    """crates/intervade/README.md: a random mover 1.7 m ahead and a pillar."""
+    other = iv.AgentState((1.7, 0.0, 0.0), 1.0, math.pi, 0.0)
+    around = [iv.Secondary.random(other, LIM, 0.125, 0.5), iv.Secondary.sphere((0.6, 1.2, 0.0), 0.3)]
+    config = iv.Config(horizon=0.25)
+    preferred = iv.Command.toward(ROBOT.state.position, (10.0, 0.0, 0.0), LIM.speed_max, config.dt)
+    return around, config, preferred
+
+
+def test_the_core_readme_decision() -> None:
+    around, config, preferred = readme_case()
+    d = iv.decide(ROBOT, preferred, around, config)
+    assert not d.preferred_free
+    assert d.proved_free and d.fallback is None
+    assert d.command.speed < 1.5
+    assert d.admissible == ROBOT.admissible(config.dt)
+    assert len(d.results) == 2 and d.tests > 0
+    assert d.results[0].test == iv.Inclusion.UNDECIDED and d.results[0].collision_box is not None
+    assert d.results[1].collision_box is None
+    assert not d.results[0].collision_box.contains(d.command)
+    assert d.free_boxes == [] and d.paving is None
+
+
+def test_fast_path_when_nobody_is_near() -> None:
+    far = [iv.Secondary.sphere((50, 0, 0), 1.0)]
+    preferred = iv.Command(1.5, 0.0)
+    d = iv.decide(ROBOT, preferred, far)
+    assert d.preferred_free and d.proved_free and d.command == preferred
+    assert d.results[0].test == iv.Inclusion.FREE
+
+
+def test_paving_free_boxes_hold_the_command() -> None:
+    around, config, preferred = readme_case()
+    d = iv.decide(ROBOT, preferred, around, config.replace(method="paving", eps=0.05, max_boxes=256))
+    assert d.proved_free
+    assert d.paving is not None and d.paving.free == len(d.free_boxes) > 0
+    assert d.paving.tested <= 256
+    assert any(b.contains(d.command) for b in d.free_boxes)
+    u = d.admissible
+    for b in d.free_boxes:
+        assert u.speed.lo <= b.speed.lo <= b.speed.hi <= u.speed.hi
+
+
+def test_seed_method_runs() -> None:
+    around, config, preferred = readme_case()
+    d = iv.decide(ROBOT, preferred, around, config.replace(method="seed", steps=(8, 8, 8)))
+    assert isinstance(d.command, iv.Command)
+
+
+def test_strategies_and_fallbacks() -> None:
+    around, config, preferred = readme_case()
+    goal = iv.decide(ROBOT, preferred, around, config)
+    fastest = iv.decide(ROBOT, preferred, around, config.replace(strategy="fastest"))
+    assert fastest.proved_free and fastest.command.speed >= goal.command.speed
+    for s in ("least_change", "most_clearance"):
+        assert iv.decide(ROBOT, preferred, around, config.replace(strategy=s)).proved_free
+    # Boxed in: nothing is provably free, the fallback says so.
+    trapped = [iv.Secondary.sphere((0.3, 0, 0), 0.5)]
+    d = iv.decide(ROBOT, preferred, trapped, config.replace(fallback="brake"))
+    assert not d.proved_free and d.fallback == "brake"
+    assert d.command.speed == d.admissible.speed.lo
+    d = iv.decide(ROBOT, preferred, trapped, config)
+    assert not d.proved_free and d.fallback == "max_clearance"
+
+
+def test_user_strategy_reproduces_goal_directed() -> None:
+    """A cost equal to the built-in goal-directed one picks the same command (the user cost
+    skips the fast path; here the fast path does not apply anyway)."""
+    around, config, preferred = readme_case()
+    target = np.array(preferred.velocity())
+    calls = []
+
+    def cost(c: iv.Command) -> float:
+        assert isinstance(c, iv.Command)
+        calls.append(c)
+        return float(np.sum((np.array(c.velocity()) - target) ** 2))
+
+    user = iv.decide(ROBOT, preferred, around, config, cost=cost)
+    builtin = iv.decide(ROBOT, preferred, around, config)
+    assert calls and user.proved_free
+    assert user.command == builtin.command
+
+
+def test_user_strategy_steers_the_choice() -> None:
+    around, config, preferred = readme_case()
+    slow = iv.decide(ROBOT, preferred, around, config, cost=lambda c: c.speed)
+    left = iv.decide(ROBOT, preferred, around, config, cost=lambda c: -c.yaw)
+    assert slow.proved_free and left.proved_free
+    assert slow.command.speed == pytest.approx(slow.admissible.speed.lo)
+    assert left.command.yaw > 0.0
+    # Integers and NumPy floats are accepted as costs.
+    assert iv.decide(ROBOT, preferred, around, config, cost=lambda c: int(c.speed * 10)).proved_free
+    assert iv.decide(ROBOT, preferred, around, config, cost=lambda c: np.float64(c.speed)).proved_free
+
+
+def test_secondaries_accept_any_iterable() -> None:
+    around, config, preferred = readme_case()
+    a = iv.decide(ROBOT, preferred, tuple(around), config)
+    b = iv.decide(ROBOT, preferred, (s for s in around), config)
+    assert a.command == b.command
+
+
+def test_all_secondary_types_in_one_decision() -> None:
+    lim = iv.Limits(0.0, 2.0, 4.0, 1.5, 1.0, 0.5)
+    robot = iv.Agent(iv.AgentState((0, 0, 0), 1.0), lim, 0.3)
+    sensed = iv.SensedState([(1.9, 2.1), (-0.1, 0.1), 0.0], (0.9, 1.1), (math.pi - 0.1, math.pi + 0.1), 0.0)
+    around = [
+        iv.Secondary.sphere((0, 2, 0), 0.5),
+        iv.Secondary.aabb((-1, -3, -1), (1, -2, 1)),
+        iv.Secondary.constant_velocity([(3, 3.2), 0, 0], [(-1.1, -0.9), 0, 0], 0.3),
+        iv.Secondary.waypoints([(0.0, (0, 0, 2)), (1.0, (0, 0, 1))], 0.3, 0.05),
+        iv.Secondary.random(sensed, lim, 0.125, 0.3),
+        iv.Secondary.cooperative(sensed, lim, 0.125, 0.3, shared=iv.Command(1.0, math.pi)),
+    ]
+    for method in ("seed", "bisect", "paving"):
+        d = iv.decide(robot, iv.Command(2.0, 0.0), around, iv.Config(method=method, horizon=0.5))
+        assert len(d.results) == 6

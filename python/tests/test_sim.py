@@ -1,0 +1,165 @@
+"""The simulator from Python (twin of crates/intervade-sim's doc example and tests): the
+façade, scenarios, `simulate` and `compare` on tiny runs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import intervade as iv
+
+TINY = """
+name = "tiny"
+description = "two planar robots crossing, one pillar"
+steps = 120
+
+[config]
+dt = 0.125
+horizon = 0.25
+method = "bisect"
+seed = 3
+
+[agents]
+radius = 0.4
+speed_max = 2.0
+holonomic = true
+planar = true
+
+[[agent]]
+kind = "cooperative"
+position = [-4.0, 0.0, 0.0]
+goal = [4.0, 0.0, 0.0]
+
+[[agent]]
+kind = "cooperative"
+position = [0.0, -4.0, 0.0]
+goal = [0.0, 4.0, 0.0]
+
+[[obstacle]]
+kind = "sphere"
+center = [1.5, 1.5, 0.0]
+radius = 0.5
+"""
+
+
+def test_facade_like_the_rust_doc_example() -> None:
+    sim = iv.Simulation(iv.SimConfig(method="bisect"))
+    limits = iv.Limits.holonomic(2.0, 0.125)
+    a = sim.add_agent(iv.AgentSpec.cooperative((-5.0, 0.0, 0.0), (5.0, 0.0, 0.0), 0.5, limits))
+    b = sim.add_agent(iv.AgentSpec.cooperative((5.0, 0.0, 0.0), (-5.0, 0.0, 0.0), 0.5, limits))
+    c = sim.add_agent(iv.AgentSpec.sphere((0.0, 3.0, 0.0), 1.0))
+    assert (a, b, c) == (0, 1, 2)
+    r = sim.step()
+    assert r.step == 0 and r.time == pytest.approx(0.125) and r.guarantee_violations == 0
+    metrics = sim.run(100)
+    assert metrics.guarantee_violations == 0 and metrics.collisions == 0
+    assert sim.steps_done == metrics.steps == 101 and sim.time == pytest.approx(101 * 0.125)
+    assert [g.kind for g in sim.agents] == ["cooperative", "cooperative", "sphere"]
+    assert sim.states().shape == (3, 6) and sim.positions().shape == (3, 3)
+    np.testing.assert_array_equal(sim.states()[:, :3], sim.positions())
+    assert sim.radii().tolist() == [0.5, 0.5, 1.0]
+    t = sim.trajectories()
+    assert t.shape == (102, 3, 3)
+    np.testing.assert_array_equal(t[-1], sim.positions())
+    np.testing.assert_array_equal(t[0, 0], [-5.0, 0.0, 0.0])
+    s = sim.series()
+    assert set(s) == {"min_separation_ratio", "mean_decision_us", "wall_time_s", "rounds", "collisions", "fallbacks"}
+    assert all(len(v) == 101 for v in s.values())
+    assert sim.agents[0].last_command is not None and sim.agents[2].last_command is None
+    assert sim.config.method == "bisect"
+    assert "Simulation(" in repr(sim)
+
+
+def test_agent_specs() -> None:
+    lim = iv.Limits(0.0, 2.0, 2.0, 2.0)
+    specs = [
+        iv.AgentSpec.cooperative((0, 0, 0), (5, 0, 0), 0.5, lim),
+        iv.AgentSpec.random((0, 5, 0), 1.0, 0.5, lim),
+        iv.AgentSpec.constant_velocity((0, -5, 0), (1, 0, 0), 0.5),
+        iv.AgentSpec.waypoints([(0.0, (5, 5, 0)), (1.0, (5, 6, 0))], 0.5),
+        iv.AgentSpec.sphere((9, 9, 0), 1.0),
+        iv.AgentSpec.aabb((10, -1, -1), (12, 1, 1)),
+    ]
+    assert [s.kind for s in specs] == ["cooperative", "random", "constant_velocity", "waypoints", "sphere", "aabb"]
+    assert specs[0].goal == (5.0, 0.0, 0.0) and specs[1].goal is None
+    assert specs[5].aabb_corners == ((10.0, -1.0, -1.0), (12.0, 1.0, 1.0)) and specs[5].position == (11.0, 0.0, 0.0)
+    assert isinstance(specs[3].to_dict(), dict)
+    sim = iv.Simulation()
+    ids = [sim.add_agent(s) for s in specs]
+    assert ids == list(range(6))
+    sim.run(8)
+    assert sim.agents[5].aabb_corners is not None
+
+
+def test_sim_config() -> None:
+    c = iv.SimConfig()
+    assert (c.method, c.dt, c.strategy, c.record_trajectories) == ("bisect", 0.125, "goal_directed", True)
+    d = c.to_dict()
+    assert iv.SimConfig(**d) == c
+    p = c.replace(method="potential_field", noise={"position": 0.05}, interval={"eps": 0.1})
+    assert p.method == "potential-field"
+    assert p.noise["position"] == 0.05 and p.noise["velocity"] == 0.0
+    assert p.interval["eps"] == 0.1 and p.interval["steps"] == [8, 8, 8]
+    assert iv.SimConfig(seed=7, max_rounds=2).seed == 7
+
+
+def test_scenarios_load() -> None:
+    assert "table1" in iv.Scenario.BUILTIN and "sphere" in iv.Scenario.BUILTIN
+    sc = iv.Scenario.load("table1")
+    assert sc.name == "table1" and sc.file == "<builtin>/table1.toml" and sc.max_steps == 20
+    assert len(sc.agents) == 6 and sc.config.dt == 1.0
+    assert iv.Scenario.builtin_text("table1").startswith("#") and iv.Scenario.builtin_text("nope") is None
+    small = sc.replace(max_steps=3, name="t1")
+    assert small.max_steps == 3 and small.name == "t1" and sc.max_steps == 20
+    assert small.simulation().run(small.max_steps).steps == 3
+
+
+def test_scenario_from_text_and_file(tmp_path) -> None:
+    sc = iv.Scenario.parse(TINY, "tiny.toml")
+    assert sc.name == "tiny" and [a.kind for a in sc.agents] == ["cooperative", "cooperative", "sphere"]
+    path = tmp_path / "tiny.toml"
+    path.write_text(TINY)
+    assert iv.Scenario.load(path).name == "tiny"
+    assert iv.Scenario.load(str(path)).file == str(path)
+
+
+def test_simulate_tiny() -> None:
+    r = iv.simulate(iv.Scenario.parse(TINY, "tiny.toml"))
+    m = r.metrics
+    assert r.scenario == "tiny" and r.method == "bisect"
+    assert m.agents == 2 and m.collisions == 0 and m.guarantee_violations == 0 and m.reached == 2
+    assert r.trajectories.shape == (m.steps + 1, 3, 3)
+    assert r.kinds == ["cooperative", "cooperative", "sphere"]
+    np.testing.assert_array_equal(r.goals[0], [4.0, 0.0, 0.0])
+    assert np.isnan(r.goals[2]).all()
+    assert r.times.shape == (m.steps,) and r.series["wall_time_s"].shape == (m.steps,)
+    d = m.to_dict()
+    assert set(d) == {k for k in dir(m) if not k.startswith("_") and k not in ("to_dict", "without_timings")}
+    assert all(getattr(m, k) == v for k, v in d.items())
+
+
+def test_simulate_overrides_and_determinism() -> None:
+    sc = iv.Scenario.parse(TINY, "tiny.toml")
+    a = iv.simulate(sc, "paving", seed=5, steps=40, record_trajectories=False, horizon=0.5)
+    b = iv.simulate(sc, "paving", seed=5, steps=40, record_trajectories=False, horizon=0.5)
+    assert a.method == "paving" and a.metrics.steps == 40
+    assert a.trajectories.shape == (1, 3, 3)
+    assert a.metrics.without_timings() == b.metrics.without_timings()
+
+
+def test_compare_tiny() -> None:
+    sc = iv.Scenario.parse(TINY, "tiny.toml")
+    results = iv.compare(sc, ["bisect", "orca", "straight", "bisect"], steps=60)
+    assert list(results) == ["bisect", "orca", "straight"]
+    assert all(r.metrics.method == m for m, r in results.items())
+    assert results["bisect"].metrics.guarantee_violations == 0
+    table = iv.metrics_table(results)
+    assert table.count("\n") == 4 and "| orca |" in table
+    assert iv.METHODS == ("seed", "bisect", "paving", "orca", "potential-field", "straight")
+
+
+def test_simulate_by_name() -> None:
+    r = iv.simulate("table1", steps=4)
+    assert r.scenario == "table1" and r.metrics.steps == 4
+    with pytest.raises(TypeError):
+        iv.simulate(3)

@@ -1,0 +1,206 @@
+"""Soundness (twin of crates/intervade/tests/soundness.rs): no command that a sound method
+proves free comes closer than the sum of radii to any admissible motion of any secondary,
+checked in continuous time. Random problems (hypothesis, derandomized) hold every secondary
+type, with intervals for sensed positions, velocities and states."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import intervade as iv
+from truth import Rng, Truth, min_distance
+
+COMMANDS_PER_PROBLEM = 40
+MOTIONS_PER_COMMAND = 3
+KINDS = ("sphere", "aabb", "constant_velocity", "waypoints", "random", "cooperative")
+
+unit = st.floats(0.0, 1.0, allow_nan=False)
+
+
+def lerp(u: float, lo: float, hi: float) -> float:
+    return lo + (hi - lo) * u
+
+
+@st.composite
+def limits(draw) -> iv.Limits:
+    speed_max = lerp(draw(unit), 0.5, 2.5)
+    planar = draw(st.integers(0, 2)) == 0  # a third keep the pitch fixed (degenerate dimension)
+    return iv.Limits(
+        lerp(draw(unit), 0.0, 0.3 * speed_max),
+        speed_max,
+        lerp(draw(unit), 0.5, 10.0),
+        lerp(draw(unit), 0.2, 30.0),
+        0.0 if planar else lerp(draw(unit), 0.0, 4.0),
+        0.0 if planar else lerp(draw(unit), 0.0, 1.3),
+    )
+
+
+def interval_around(draw, c: float, max_half: float):
+    h = lerp(draw(unit), 0.0, max_half)
+    return (c - h, c + h)
+
+
+@st.composite
+def secondary(draw, dt: float, horizon: float) -> Truth:
+    kind = draw(st.sampled_from(KINDS))
+    radius = lerp(draw(unit), 0.0, 0.6)
+    dist = lerp(draw(unit), 0.3, 3.0)
+    at = np.array(iv.Command(dist, lerp(draw(unit), -3.2, 3.2), lerp(draw(unit), -0.6, 0.6)).velocity())
+    noise = 0.1
+    if kind == "sphere":
+        return Truth(kind, radius, iv.Secondary.sphere(at, radius), center=at)
+    if kind == "aabb":
+        half = np.array([lerp(draw(unit), 0.0, 0.4) for _ in range(3)])
+        lo, hi = at - half, at + half
+        return Truth(kind, 0.0, iv.Secondary.aabb(lo, hi), box=(lo, hi))
+    if kind == "constant_velocity":
+        v = [lerp(draw(unit), -2.0, 2.0) for _ in range(3)]
+        position = [interval_around(draw, float(c), noise) for c in at]
+        velocity = [interval_around(draw, c, 2 * noise) for c in v]
+        s = iv.Secondary.constant_velocity(position, velocity, radius)
+        return Truth(kind, radius, s, position=position, velocity=velocity)
+    if kind == "waypoints":
+        points = []
+        for i in range(3):
+            off = np.array([lerp(draw(unit), -0.5 * i, 0.5 * i) for _ in range(3)])
+            points.append((horizon * i * 0.75, tuple(at + off)))
+        tolerance = lerp(draw(unit), 0.0, 0.05)
+        s = iv.Secondary.waypoints(points, radius, tolerance)
+        return Truth(kind, radius, s, points=points, tolerance=tolerance)
+    lim = draw(limits())
+    speed = lerp(draw(unit), lim.speed_min, lim.speed_max)
+    yaw = lerp(draw(unit), -3.2, 3.2)
+    pitch = lerp(draw(unit), -lim.pitch_max, lim.pitch_max)
+    sensed = {
+        "position": [interval_around(draw, float(c), noise) for c in at],
+        "speed": interval_around(draw, speed, noise),
+        "yaw": interval_around(draw, yaw, noise),
+        "pitch": interval_around(draw, pitch, noise),
+    }
+    sensed["speed"] = (max(sensed["speed"][0], 0.0), sensed["speed"][1])
+    p = sensed["pitch"]
+    clipped = (max(p[0], -lim.pitch_max), min(p[1], lim.pitch_max))
+    sensed["pitch"] = clipped if clipped[0] <= clipped[1] else p
+    state = iv.SensedState(sensed["position"], sensed["speed"], sensed["yaw"], sensed["pitch"])
+    if kind == "random":
+        s = iv.Secondary.random(state, lim, dt, radius)
+        return Truth(kind, radius, s, sensed=sensed, limits=lim, dt=dt)
+    u = iv.CommandBox.admissible(iv.AgentState(at, speed, yaw, pitch), lim, dt)
+    shared = iv.Command(lerp(draw(unit), u.speed.lo, u.speed.hi), lerp(draw(unit), u.yaw.lo, u.yaw.hi),
+                        lerp(draw(unit), u.pitch.lo, u.pitch.hi))
+    s = iv.Secondary.cooperative(state, lim, dt, radius, shared)
+    return Truth(kind, radius, s, sensed=sensed, limits=lim, dt=dt, shared=shared)
+
+
+@st.composite
+def problem(draw):
+    lim = draw(limits())
+    state = iv.AgentState((0.0, 0.0, 0.0), lerp(draw(unit), lim.speed_min, lim.speed_max), lerp(draw(unit), -3.2, 3.2),
+                          lerp(draw(unit), -lim.pitch_max, lim.pitch_max))
+    agent = iv.Agent(state, lim, lerp(draw(unit), 0.05, 0.6))
+    dt = lerp(draw(unit), 0.05, 0.3)
+    horizon = dt * draw(st.integers(1, 3))
+    truths = draw(st.lists(secondary(dt, horizon), min_size=1, max_size=4))
+    return agent, dt, horizon, truths, draw(st.integers(0, 2**32 - 1))
+
+
+def command_in(rng: Rng, u: iv.CommandBox) -> iv.Command:
+    return iv.Command(rng.range(u.speed.lo, u.speed.hi), rng.range(u.yaw.lo, u.yaw.hi), rng.range(u.pitch.lo, u.pitch.hi))
+
+
+def free_of_boxes(d: iv.Decision, c: iv.Command) -> bool:
+    """In U minus the union of the collision boxes (the core's `outside`, yaw unwrapped as U)."""
+    def inside(j: iv.CommandBox) -> bool:
+        return j.speed.contains(c.speed) and j.yaw.contains(c.yaw) and j.pitch.contains(c.pitch)
+
+    return all(r.collision_box is None or not inside(r.collision_box) for r in d.results)
+
+
+def in_free_boxes(d: iv.Decision, c: iv.Command) -> bool:
+    return any(b.contains(c) for b in d.free_boxes)
+
+
+def check(method: iv.Config, case) -> int:
+    agent, dt, horizon, truths, seed = case
+    rng = Rng(seed)
+    config = method.replace(dt=dt, horizon=horizon)
+    secondaries = [t.secondary for t in truths]
+    u = agent.admissible(dt)
+    preferred = command_in(rng, u)
+    fast = iv.decide(agent, preferred, secondaries, config)
+    # A user cost skips the fast path: the whole free set is computed and sampled.
+    target = np.array(preferred.velocity())
+    d = iv.decide(agent, preferred, secondaries, config,
+                  cost=lambda c: float(np.sum((np.array(c.velocity()) - target) ** 2)))
+    samples = 0
+    p = np.array(agent.state.position)
+    for i in range(COMMANDS_PER_PROBLEM):
+        c = fast.command if i == 0 else d.command if i == 1 else command_in(rng, u)
+        if i == 0:
+            proved = fast.proved_free
+        elif i == 1:
+            proved = d.proved_free
+        else:
+            proved = in_free_boxes(d, c) if config.method == "paving" else free_of_boxes(d, c)
+        if not proved:
+            continue
+        v = np.array(c.velocity())
+        for t in truths:
+            for _ in range(MOTIONS_PER_COMMAND):
+                dist = min_distance(p, v, t, rng, horizon)
+                reach = agent.radius + t.radius
+                assert dist >= reach - 1e-9, (
+                    f"command {c} proved free by {config.method} comes within {dist} < {reach} of {t.kind} {t.secondary}"
+                )
+                samples += 1
+    return samples
+
+
+def run(method: iv.Config, examples: int, min_samples: int) -> None:
+    total = [0]
+
+    @settings(max_examples=examples, derandomize=True, deadline=None, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @given(problem())
+    def prop(case) -> None:
+        total[0] += check(method, case)
+
+    prop()
+    print(f"{method.method}: {total[0]} samples over {examples} problems")
+    assert total[0] >= min_samples, f"only {total[0]} proved-free samples checked (want {min_samples})"
+
+
+def test_bisect_never_proves_a_colliding_command_free() -> None:
+    run(iv.Config(method="bisect", steps=(10, 10, 10)), 250, 5000)
+
+
+def test_paving_never_proves_a_colliding_command_free() -> None:
+    run(iv.Config(method="paving", eps=0.05, max_boxes=200), 250, 5000)
+
+
+def test_truth_finds_collisions() -> None:
+    """The oracle is not vacuous: a command straight into a sphere is found to collide."""
+    sphere = Truth("sphere", 0.5, iv.Secondary.sphere((1.0, 0.0, 0.0), 0.5), center=np.array([1.0, 0.0, 0.0]))
+    d = min_distance(np.zeros(3), np.array([1.0, 0.0, 0.0]), sphere, Rng(0), 1.0)
+    assert math.isclose(d, 0.0, abs_tol=1e-12)
+
+
+def test_exact_box_distance_matches_dense_sampling() -> None:
+    """The exact box distance of the oracle against dense sampling of the segment."""
+    from truth import min_distance_to_aabb
+
+    g = np.random.default_rng(3)
+    for _ in range(200):
+        lo = g.uniform(-1, 0, 3)
+        hi = lo + g.uniform(0, 1, 3)
+        p, v = g.uniform(-3, 3, 3), g.uniform(-4, 4, 3)
+        t = np.linspace(0.0, 1.0, 20001)[:, None]
+        q = p + v * t
+        sampled = np.min(np.linalg.norm(q - np.clip(q, lo, hi), axis=1))
+        exact = min_distance_to_aabb(p, v, lo, hi, 1.0)
+        assert exact <= sampled + 1e-12
+        assert exact >= sampled - 1e-3
