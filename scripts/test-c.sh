@@ -37,7 +37,7 @@ run_example() {
 # 1. The library and its header.
 check build-library cargo build -p intervade-c --release
 check header-is-current cargo test -p intervade-c --release --test header
-lib="target/release/libintervade.a"
+lib="target/release/libintervade_c.a"
 libs=(-lpthread -ldl -lm)
 
 # 2. The examples, strict warnings, static library.

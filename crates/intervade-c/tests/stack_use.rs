@@ -145,7 +145,7 @@ fn worst_case_stack_of_a_decision() {
 
 #[test]
 fn worst_case_stack_through_the_c_abi() {
-    use intervade::*;
+    use intervade_c::*;
     let baseline = painted(&mut || {});
     let size = intervade_workspace_size(8, 256);
     // u128 for the 16-byte alignment the workspace needs.

@@ -5,6 +5,10 @@
 //! `Workspace<8, 0>` on the stack, and returns the chosen speed. No heap: the crate is
 //! `no_std`, never names `alloc`, and links without a global allocator
 //! (`scripts/test-c.sh` checks the linked image for allocator symbols).
+//!
+//! With the feature `f32` the probe decides with the single-precision core
+//! (`intervade-f32`, `Real = f32`, the Cortex-M4F's hardware precision) instead: its inputs
+//! and result are then `f32`.
 #![no_std]
 
 // On the host `cargo test --workspace` builds this crate too: std provides the panic
@@ -12,6 +16,11 @@
 #[cfg(not(target_os = "none"))]
 extern crate std;
 
+// The core under test, named `intervade` either way.
+#[cfg(feature = "f32")]
+use intervade_f32 as intervade;
+
+use intervade::real::{Real, PI};
 use intervade::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
 use intervade::{
     decide, Agent, AgentState, Command, Config, IBox3, Limits, Method, Motion, Secondary, Vec3, Workspace,
@@ -22,13 +31,13 @@ use intervade::{
 #[derive(Clone, Copy)]
 pub struct ProbeInput {
     /// Agent position x, y (m).
-    pub x: f64,
+    pub x: Real,
     /// Agent position y (m).
-    pub y: f64,
+    pub y: Real,
     /// Agent speed (m/s).
-    pub speed: f64,
+    pub speed: Real,
     /// Agent yaw (rad).
-    pub yaw: f64,
+    pub yaw: Real,
     /// 0 seed, 1 bisect, anything else paving.
     pub method: u32,
 }
@@ -48,15 +57,15 @@ pub static PROBE_WORKSPACE_8_64_BYTES: usize = core::mem::size_of::<Workspace<'s
 /// the symbol name is the probe's interface.
 #[allow(unsafe_code)]
 #[no_mangle]
-pub extern "C" fn probe_decide(input: ProbeInput) -> f64 {
+pub extern "C" fn probe_decide(input: ProbeInput) -> Real {
     decide_once(input).unwrap_or(-1.0)
 }
 
-fn decide_once(input: ProbeInput) -> Result<f64, intervade::Error> {
+fn decide_once(input: ProbeInput) -> Result<Real, intervade::Error> {
     let limits = Limits::new(0.0, 2.0, 4.0, 1.5, 0.5, 0.3)?;
     let agent =
         Agent::new(AgentState::new(Vec3::new(input.x, input.y, 0.0), input.speed, input.yaw, 0.0)?, limits, 0.5)?;
-    let other = AgentState::new(Vec3::new(input.x + 1.7, input.y, 0.0), 1.0, core::f64::consts::PI, 0.0)?;
+    let other = AgentState::new(Vec3::new(input.x + 1.7, input.y, 0.0), 1.0, PI, 0.0)?;
     let mover = RandomMover { state: SensedState::exact(&other), limits, dt: 0.125 };
     let path = [
         Waypoint { t: 0.0, position: Vec3::new(input.x - 2.0, input.y + 2.0, 0.0) },

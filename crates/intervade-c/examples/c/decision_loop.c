@@ -5,7 +5,7 @@
  *
  * Build: cargo build -p intervade-c --release
  *        gcc -Wall -Wextra -Werror -I crates/intervade-c/include decision_loop.c \
- *            target/release/libintervade.a -lpthread -ldl -lm
+ *            target/release/libintervade_c.a -lpthread -ldl -lm
  */
 #include "intervade.h"
 

@@ -6,7 +6,7 @@
 //
 // Build: cargo build -p intervade-c --release
 //        g++ -Wall -Wextra -Werror -I crates/intervade-c/include decision_loop.cpp
-//            target/release/libintervade.a -lpthread -ldl -lm
+//            target/release/libintervade_c.a -lpthread -ldl -lm
 #include "intervade.h"
 
 #include <algorithm>

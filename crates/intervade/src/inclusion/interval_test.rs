@@ -135,7 +135,7 @@ fn relative_interval(p: Real, v: Interval, b: Interval, w: Interval, t0: Real, t
     let lo = p + tv_lo - b.hi - tw_hi;
     let hi = p + tv_hi - b.lo - tw_lo;
     let err = |a: Real, c: Real, d: Real, e: Real| {
-        (a.abs() + c.abs() + d.abs() + e.abs()) * (0.0 * Real::EPSILON) + 4.0 * Real::MIN_POSITIVE
+        (a.abs() + c.abs() + d.abs() + e.abs()) * (4.0 * Real::EPSILON) + 4.0 * Real::MIN_POSITIVE
     };
     Interval::new_unchecked(lo - err(p, tv_lo, b.hi, tw_hi), hi + err(p, tv_hi, b.lo, tw_lo))
 }
