@@ -5,8 +5,8 @@
 //! `min_distance_linear` on the relative motion (agent–agent, agent–sphere) or the
 //! segment–box distance (agent–box). A pair is in contact during a step when that distance
 //! is below `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
-//! contact the step before); a guarantee violation is counted per pair-step in contact whose
-//! cooperative agent(s) had a proved-free command.
+//! contact the step before); a guarantee violation is counted per pair-step in contact that
+//! a proved-free command covered: see [`Cover::covers`].
 
 use crate::broad_phase::Grid;
 use crate::geometry::{min_distance_linear, segment_box_distance};
@@ -48,6 +48,26 @@ fn min_opt(a: Option<f64>, b: Option<f64>) -> Option<f64> {
     }
 }
 
+/// Which proofs cover which pairs this step.
+pub(crate) struct Cover<'a> {
+    /// Whether each agent's command was proved free.
+    pub(crate) proved: &'a [bool],
+    /// Protocol round in which each cooperative agent decided.
+    pub(crate) round: &'a [usize],
+    /// How deciders modelled cooperative neighbours deciding after them.
+    pub(crate) undecided: crate::config::UndecidedModel,
+}
+
+impl Cover<'_> {
+    /// Whether the proof of cooperative agent `i` covers its pair with `j`: always for a
+    /// non-cooperative `j`; for a cooperative `j`, unless `i` decided first and modelled `j` as
+    /// yielding — then the pair is `j`'s to prove, with `i`'s command known.
+    fn covers(&self, i: usize, j_cooperative: bool, j: usize) -> bool {
+        let yielded_to_by_j = self.undecided == crate::config::UndecidedModel::Yield && self.round[i] < self.round[j];
+        self.proved[i] && !(j_cooperative && yielded_to_by_j)
+    }
+}
+
 /// Per cooperative agent: least separation ratio, and pairs in contact with a violation flag.
 type AgentContacts = (Option<f64>, Vec<((usize, usize), bool)>);
 
@@ -61,11 +81,11 @@ fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64
 }
 
 /// Checks the step about to be taken: `velocity[i]` held by agent `i` for `dt`;
-/// `proved[i]` whether its command was proved free.
+/// `cover` says which proved-free commands cover which pairs.
 pub(crate) fn check_step(
     agents: &[SimAgent],
     velocity: &[Vec3],
-    proved: &[bool],
+    cover: &Cover,
     dt: f64,
     previous: &HashSet<(usize, usize)>,
 ) -> StepContacts {
@@ -92,7 +112,8 @@ pub(crate) fn check_step(
                     min_ratio = min_opt(min_ratio, Some(d / sum));
                 }
                 if d < sum {
-                    let violation = proved[i] || (b.is_cooperative() && proved[b.id]);
+                    let coop = b.is_cooperative();
+                    let violation = cover.covers(i, coop, b.id) || (coop && cover.covers(b.id, true, i));
                     hits.push(((i.min(b.id), i.max(b.id)), violation));
                 }
             };

@@ -103,11 +103,24 @@ pub struct IntervalParams {
     pub fallback: Fallback,
     /// Time slices per inclusion test.
     pub time_slices: usize,
+    /// Extra clearance (m) a decision first tries to keep, on top of `margin`; only if no
+    /// command is proved free with it does the decision retry without it. Agents then keep
+    /// a little apart instead of skimming at contact distance, where nothing can be proved
+    /// for the next step.
+    pub buffer: f64,
 }
 
 impl Default for IntervalParams {
     fn default() -> Self {
-        Self { steps: [8, 8, 8], eps: 0.05, max_boxes: 256, grid: 5, fallback: Fallback::MaxClearance, time_slices: 16 }
+        Self {
+            steps: [8, 8, 8],
+            eps: 0.05,
+            max_boxes: 256,
+            grid: 5,
+            fallback: Fallback::MaxClearance,
+            time_slices: 16,
+            buffer: 0.1,
+        }
     }
 }
 
@@ -151,6 +164,8 @@ pub struct SimConfig {
     pub seed: u64,
     /// Cap on priority rounds of the cooperative protocol per step (see `docs/cooperative.md`).
     pub max_rounds: usize,
+    /// How a decider models cooperative neighbours that decide after it this step.
+    pub undecided: UndecidedModel,
     /// Most neighbours (movers) given to one decision: the nearest are kept, hits are counted.
     pub max_neighbours: usize,
     /// A controlled agent has reached its goal once within this distance of it (m).
@@ -171,10 +186,25 @@ impl Default for SimConfig {
             potential: PotentialParams::default(),
             noise: Noise::default(),
             seed: 0,
-            max_rounds: 3,
+            max_rounds: 64,
+            undecided: UndecidedModel::Yield,
             max_neighbours: 32,
             goal_tolerance: 0.5,
             record_trajectories: true,
         }
     }
+}
+
+/// How a cooperative agent models the cooperative neighbours that decide after it in the
+/// same step (`docs/cooperative.md`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UndecidedModel {
+    /// As braking (holding their heading at their least reachable speed): they will decide
+    /// knowing this agent's command, so the pair's safety is proved by their decision, and
+    /// braking stays free for them. Needs the protocol's rounds.
+    Yield,
+    /// As random within their limits (the report's scheme): every decision covers every
+    /// neighbour on its own.
+    Random,
 }

@@ -59,7 +59,7 @@ mod simulation;
 mod spec;
 mod step;
 
-pub use config::{IntervalParams, MethodKind, Noise, PotentialParams, SimConfig};
+pub use config::{IntervalParams, MethodKind, Noise, PotentialParams, SimConfig, UndecidedModel};
 pub use error::{ScenarioError, SimError};
 pub use limits::{clamp_velocity, holonomic};
 pub use metrics::{quantile, Metrics, StepSeries};

@@ -18,19 +18,22 @@ fn priority(seed: u64, id: usize, step: usize) -> (u64, core::cmp::Reverse<usize
 }
 
 /// Runs the rounds over `members` (agent ids). `neighbours[i]`: the cooperative neighbours
-/// of `i` (ids, members only). `decide(i, shared)` returns i's outcome and its command, given
-/// the commands shared so far (indexed by id). Returns the outcomes by id and rounds used.
+/// of `i` (ids, members only). `decide(i, shared, last)` returns i's outcome and its command,
+/// given the commands shared so far (indexed by id); `last` is set in the capped last round,
+/// where undecided neighbours decide at the same time (so none can be assumed to yield).
+/// Returns the outcomes and the round of each agent (by id), and the rounds used.
 pub(crate) fn rounds<T: Send>(
     agent_count: usize,
     members: &[usize],
     neighbours: &[Vec<usize>],
     max_rounds: usize,
     (seed, step): (u64, usize),
-    decide: impl Fn(usize, &[Option<Command>]) -> (T, Command) + Sync,
-) -> (Vec<Option<T>>, usize) {
+    decide: impl Fn(usize, &[Option<Command>], bool) -> (T, Command) + Sync,
+) -> (Vec<Option<T>>, Vec<usize>, usize) {
     let prio: Vec<_> = (0..agent_count).map(|i| priority(seed, i, step)).collect();
     let mut shared: Vec<Option<Command>> = vec![None; agent_count];
     let mut out: Vec<Option<T>> = (0..agent_count).map(|_| None).collect();
+    let mut round_of = vec![0; agent_count];
     let mut pending: Vec<usize> = members.to_vec();
     let mut used = 0;
     while !pending.is_empty() {
@@ -39,12 +42,13 @@ pub(crate) fn rounds<T: Send>(
         let (ready, waiting): (Vec<usize>, Vec<usize>) = pending
             .iter()
             .partition(|&&i| last || neighbours[i].iter().all(|&j| shared[j].is_some() || prio[j] < prio[i]));
-        let decided: Vec<(T, Command)> = ready.par_iter().map(|&i| decide(i, &shared)).collect();
+        let decided: Vec<(T, Command)> = ready.par_iter().map(|&i| decide(i, &shared, last)).collect();
         for (i, (t, c)) in ready.into_iter().zip(decided) {
             shared[i] = Some(c);
             out[i] = Some(t);
+            round_of[i] = used;
         }
         pending = waiting;
     }
-    (out, used)
+    (out, round_of, used)
 }

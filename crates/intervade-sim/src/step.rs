@@ -74,9 +74,9 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         })
         .collect();
     let max_rounds = if interval { c.max_rounds } else { 1 };
-    let (outcomes, rounds_used) =
-        rounds(sim.agents.len(), &members, &coop_neighbours, max_rounds, (c.seed, step), |i, shared| {
-            let r = methods::decide(&ctx, i, shared);
+    let (outcomes, round_of, rounds_used) =
+        rounds(sim.agents.len(), &members, &coop_neighbours, max_rounds, (c.seed, step), |i, shared, last| {
+            let r = methods::decide(&ctx, i, shared, !last && c.undecided == crate::config::UndecidedModel::Yield);
             let s = &sim.agents[i].state;
             let command = r.as_ref().map_or(Command::new(s.speed, s.yaw, s.pitch), |o| o.command);
             (r, command)
@@ -100,7 +100,8 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         })
         .collect();
     let proved: Vec<bool> = decided.iter().map(|o| o.is_some_and(|o| o.proved_free)).collect();
-    let contacts = check_step(&sim.agents, &velocity, &proved, dt, &sim.totals.contacts);
+    let cover = crate::accounting::Cover { proved: &proved, round: &round_of, undecided: c.undecided };
+    let contacts = check_step(&sim.agents, &velocity, &cover, dt, &sim.totals.contacts);
     let report = StepReport {
         step,
         time: time + dt,

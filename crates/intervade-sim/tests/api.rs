@@ -31,8 +31,10 @@ fn agents_reach_goals_and_metrics_say_so() {
     let m = sim.run(400).unwrap();
     assert_eq!(m.reached, 10, "{m:#?}");
     assert_eq!(m.reached_fraction, 1.0);
-    assert!(m.makespan_s >= 10.0 / 2.0, "10 m at 2 m/s takes at least 5 s");
-    assert!(m.path_ratio.unwrap() >= 1.0);
+    let tolerance = sim.config().goal_tolerance;
+    assert!(m.makespan_s >= (10.0 - tolerance) / 2.0, "10 m less the goal tolerance at 2 m/s: {}", m.makespan_s);
+    // A straight run that stops at the goal tolerance covers 10 m less the tolerance.
+    assert!(m.path_ratio.unwrap() >= (10.0 - tolerance) / 10.0, "{:?}", m.path_ratio);
     assert_eq!(m.steps, sim.steps_done());
     assert!(sim.all_reached());
     for a in sim.agents() {

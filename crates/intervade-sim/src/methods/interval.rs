@@ -29,11 +29,16 @@ pub(crate) fn core_config(c: &SimConfig) -> Config {
 }
 
 /// Agent `i`'s decision: (command, proved free, fallback used).
-pub(crate) fn decide(ctx: &Context, i: usize, shared: &[Option<Command>]) -> Result<(Command, bool, bool), SimError> {
+pub(crate) fn decide(
+    ctx: &Context,
+    i: usize,
+    shared: &[Option<Command>],
+    assume_yield: bool,
+) -> Result<(Command, bool, bool), SimError> {
     let near = &ctx.near[i];
     let mut secondaries: Vec<Secondary> = Vec::with_capacity(near.movers.len() + near.obstacles.len());
     for &j in near.movers.iter().chain(&near.obstacles) {
-        secondaries.push(secondary(ctx, i, j, shared)?);
+        secondaries.push(secondary(ctx, i, j, shared, assume_yield)?);
     }
     let n = secondaries.len();
     let boxes = if ctx.config.method == MethodKind::Paving { ctx.config.interval.max_boxes } else { 0 };
@@ -42,7 +47,14 @@ pub(crate) fn decide(ctx: &Context, i: usize, shared: &[Option<Command>]) -> Res
     let (mut free, mut stack) = (vec![empty; boxes], vec![empty; boxes]);
     let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
     let config = core_config(ctx.config);
-    let d = intervade::decide(&ctx.core_agent(i), &ctx.preferred(i), &secondaries, &config, buffers)
+    let buffered = Config { margin: config.margin + ctx.config.interval.buffer, ..config };
+    let (agent, preferred) = (ctx.core_agent(i), ctx.preferred(i));
+    let mut d = intervade::decide(&agent, &preferred, &secondaries, &buffered, buffers)
         .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
+    if d.fallback.is_some() && ctx.config.interval.buffer > 0.0 {
+        let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
+        d = intervade::decide(&agent, &preferred, &secondaries, &config, buffers)
+            .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
+    }
     Ok((d.command, d.proved_free, d.fallback.is_some()))
 }

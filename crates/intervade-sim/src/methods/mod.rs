@@ -70,11 +70,19 @@ impl Context<'_> {
 
 /// Agent `i`'s command for this step under the run's method; `shared` holds the commands
 /// decided in earlier rounds (interval methods only).
-pub(crate) fn decide(ctx: &Context, i: usize, shared: &[Option<Command>]) -> Result<Outcome, SimError> {
+///
+/// `assume_yield`: cooperative neighbours without a shared command decide after `i` and are
+/// modelled as braking (`UndecidedModel::Yield`), else as random.
+pub(crate) fn decide(
+    ctx: &Context,
+    i: usize,
+    shared: &[Option<Command>],
+    assume_yield: bool,
+) -> Result<Outcome, SimError> {
     let start = std::time::Instant::now();
     let dt = ctx.config.dt;
     let (command, proved_free, fallback) = match ctx.config.method {
-        MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving => interval::decide(ctx, i, shared)?,
+        MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving => interval::decide(ctx, i, shared, assume_yield)?,
         MethodKind::Orca => (clamp_velocity(&ctx.core_agent(i), orca::velocity(ctx, i), dt), false, false),
         MethodKind::PotentialField => {
             (clamp_velocity(&ctx.core_agent(i), potential::velocity(ctx, i), dt), false, false)

@@ -14,6 +14,7 @@ pub(crate) fn secondary<'w>(
     i: usize,
     j: usize,
     shared: &[Option<Command>],
+    assume_yield: bool,
 ) -> Result<Secondary<'w>, SimError> {
     let t = &ctx.agents[j];
     let dt = ctx.config.dt;
@@ -33,8 +34,20 @@ pub(crate) fn secondary<'w>(
         AgentKind::Random => Motion::Random(RandomMover { state: ctx.sense(i, j).state, limits: t.limits, dt }),
         AgentKind::Cooperative => {
             let mover = RandomMover { state: ctx.sense(i, j).state, limits: t.limits, dt };
-            Motion::Cooperative(Cooperative { mover, shared: shared[j] })
+            let assumed = || assume_yield.then(|| braking(&mover));
+            Motion::Cooperative(Cooperative { mover, shared: shared[j].or_else(assumed) })
         }
     };
     Secondary::new(motion, t.radius).map_err(|e| SimError::core(&format!("agents[{i}].neighbour[{j}]"), e))
+}
+
+/// The command a yielding neighbour can always take: its heading held, at the least speed
+/// one step of deceleration reaches (a stop for a holonomic robot). Only its sensed state is
+/// known here; an estimate off by the noise costs freedom, never soundness, since the pair is
+/// proved by the neighbour's own decision.
+fn braking(mover: &RandomMover) -> Command {
+    let s = &mover.state;
+    let l = &mover.limits;
+    let speed = (s.speed.lo - l.accel_max * mover.dt).max(l.speed_min);
+    Command::new(speed, s.yaw.mid(), s.pitch.mid())
 }
