@@ -9,8 +9,8 @@ mod common;
 
 use common::problem::{Mix, Problem};
 use common::rng::Rng;
-use common::truth::min_distance;
-use common::{command_in, free_of_boxes, in_free_boxes};
+use common::truth::{min_distance, p3, velocity};
+use common::{command_in, free_of_boxes, in_free_boxes, wide};
 use intervade::{decide_with, Command, Config, Method, Workspace};
 
 const COMMANDS: usize = 200;
@@ -46,11 +46,11 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
                 Method::Paving { .. } => in_free_boxes(free, &c),
                 _ => free_of_boxes(results, &c),
             };
+            let (start, v, horizon) = (p3(problem.agent.state.position), velocity(&c), wide(problem.horizon));
             let truly_free = problem.truths.iter().all(|(truth, r)| {
                 (0..MOTIONS).all(|_| {
-                    let m = truth.sample(&mut rng, problem.horizon);
-                    min_distance(problem.agent.state.position, c.velocity(), &m, problem.horizon)
-                        >= problem.agent.radius + r
+                    let m = truth.sample(&mut rng, horizon);
+                    min_distance(start, v, &m, horizon) >= wide(problem.agent.radius) + wide(*r)
                 })
             });
             t.truly_free += truly_free as usize;

@@ -24,8 +24,8 @@ mod precision {
     };
 }
 
-pub use precision::Real;
 use precision::consts;
+pub use precision::Real;
 
 /// π in [`Real`].
 pub const PI: Real = consts::PI;

@@ -22,9 +22,10 @@ mod common;
 use common::rng::Rng;
 use common::{real, wide};
 use inari::Interval as Ix;
-use intervade::real::FRAC_PI_2;
 use intervade::inclusion::TimeBisection;
-use intervade::{decide, Agent, AgentState, Command, Config, Fallback, Limits, Method, Real, Secondary, Vec3, Workspace};
+use intervade::{
+    decide, Agent, AgentState, Command, Config, Fallback, Limits, Method, Real, Secondary, Vec3, Workspace,
+};
 
 const CASES: usize = 200_000;
 
@@ -34,7 +35,7 @@ fn ix(x: Real) -> Ix {
 
 #[test]
 fn near_touching_point_commands_are_proved_free_only_when_clear() {
-    let mut rng = Rng::new(0x7E0C_4ED);
+    let mut rng = Rng::new(0x07E0_C4ED);
     let eps = wide(Real::EPSILON);
     let (mut proofs, mut colliding, mut near) = (0, 0, 0);
     for case in 0..CASES {
@@ -51,13 +52,21 @@ fn near_touching_point_commands_are_proved_free_only_when_clear() {
             real(wide(p.z) - dist * dir[2]),
         );
         let offset = [ix(p.x) - ix(q.x), ix(p.y) - ix(q.y), ix(p.z) - ix(q.z)];
-        let sign = |i: usize| if offset[i].inf() > 0.0 { 1.0 } else if offset[i].sup() < 0.0 { -1.0 } else { 0.0 };
+        let sign = |i: usize| {
+            if offset[i].inf() > 0.0 {
+                1.0
+            } else if offset[i].sup() < 0.0 {
+                -1.0
+            } else {
+                0.0
+            }
+        };
         if (0..3).any(|i| sign(i) == 0.0) {
             continue; // an axis without a sure sign: no sure direction away
         }
         // A command whose velocity has the offset's sign on every axis: yaw strictly inside
         // the (x, y) quadrant, pitch of the z sign.
-        let quadrant_yaw = rng.uniform(0.05, FRAC_PI_2 as f64 - 0.05);
+        let quadrant_yaw = rng.uniform(0.05, std::f64::consts::FRAC_PI_2 - 0.05);
         let yaw = match (sign(0) > 0.0, sign(1) > 0.0) {
             (true, true) => quadrant_yaw,
             (false, true) => std::f64::consts::PI - quadrant_yaw,

@@ -3,8 +3,8 @@
 //! `libm`'s `sincos` (musl's kernels, as its `sin` and `cos`) is within one ulp of the exact
 //! values; two steps outward therefore enclose them. The same holds for the `f32` build's
 //! `sincosf`: musl evaluates it in double precision (argument reduction with 25 + 53 bits of
-//! π/2, kernels within 2^-34 of sin and cos) and rounds once to `f32`, so its error is below
-//! 0.501 ulp (`docs/intervals.md`, measured over every `f32` of magnitude below 2^23).
+//! π/2, Payne–Hanek beyond 2^28·π/2; kernels within 2^-34 of sin and cos) and rounds once to
+//! `f32`, so its error is below 0.501 ulp (`docs/intervals.md`: measured on every `f32` of magnitude below 2^28·π/2).
 //! Extremes inside the interval are found from the critical points `kπ/2`; when float error
 //! makes a critical point's membership uncertain it is counted in, which only widens the
 //! result (still an enclosure).
@@ -15,7 +15,9 @@ use crate::real::{floor, sincos, Real, FRAC_PI_2, TAU};
 /// Slack of the critical-point search, relative to `1 + max |x|`: `1e-12` in `f64`, the same
 /// multiple (about 4504) of `Real::EPSILON` in `f32`, about `5.4e-4`. The index computation
 /// below errs by a few `ε·|x|` (`FRAC_PI_2` is within `ε/2` of π/2, two roundings), far less.
-const CRITICAL_SLACK: Real = 4503.599627370496 * Real::EPSILON;
+const CRITICAL_SLACK: Real = SLACK_IN_EPSILONS * Real::EPSILON;
+/// `1e-12 / f64::EPSILON` (exact: a power-of-two scaling), so the `f64` slack is `1e-12`.
+const SLACK_IN_EPSILONS: Real = (1e-12 / f64::EPSILON) as Real;
 
 #[inline]
 fn down2(x: Real) -> Real {

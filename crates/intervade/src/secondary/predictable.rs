@@ -93,7 +93,9 @@ impl<'a> Waypoints<'a> {
                 let Some(inv) = Interval::point(1.0).checked_div(dt) else {
                     // A segment too short for its duration's enclosure to exclude 0: the
                     // positions still lie on it, between its ends.
-                    return Affine::fixed(self.around(IBox3::point(a.position)).hull(self.around(IBox3::point(b.position))));
+                    return Affine::fixed(
+                        self.around(IBox3::point(a.position)).hull(self.around(IBox3::point(b.position))),
+                    );
                 };
                 let d = IBox3::point(b.position) - IBox3::point(a.position);
                 d.mul_interval(inv)

@@ -220,15 +220,18 @@ impl Reach {
         if q - kf > near && (kf + 1.0) - q > near {
             return (k, false);
         }
+        if t == 0.0 {
+            return (0, true);
+        }
         // Then exact comparisons decide: a fused multiply-add rounds once, so its sign is the
-        // exact sign of k·dt − t.
-        let k = if k > 0 && fma(kf, dt, -t) > 0.0 {
-            k - 1
-        } else if fma(kf + 1.0, dt, -t) <= 0.0 {
-            k.saturating_add(1)
+        // exact sign of k·dt − t (and it is 0 only if k·dt = t).
+        let (at, next) = (fma(kf, dt, -t), fma(kf + 1.0, dt, -t));
+        if k > 0 && at > 0.0 {
+            (k - 1, fma(kf - 1.0, dt, -t) == 0.0)
+        } else if next <= 0.0 {
+            (k.saturating_add(1), next == 0.0)
         } else {
-            k
-        };
-        (k, fma(k as Real, dt, -t) == 0.0)
+            (k, at == 0.0)
+        }
     }
 }

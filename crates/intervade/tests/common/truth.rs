@@ -2,7 +2,7 @@
 //! distances, in `f64` and independent of the core (its own vectors, `std`'s `f64` sine and
 //! cosine). It reads the problem's stored values as `f64` (exact, see `wide`), so in the
 //! `f32` build it computes on the same inputs as the core, with `f64` error (about 1e-15 m
-//! here) far below the soundness test's 1e-9 m.
+//! near the origin, 1e-12 m at 5 km) far below the soundness test's 1e-9 m.
 
 use super::problem::Truth;
 use super::rng::Rng;

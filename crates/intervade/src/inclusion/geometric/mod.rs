@@ -36,8 +36,8 @@
 //!
 //! # Limits (not hidden)
 //! - Only for sectors in a common plane: both pitch intervals at 0 and the same origin height
-//!   (within 1e-12; 1e-6 in `f32`). Anything else is rejected with an error on `sector.pitch`: the report's
-//!   "head-on" restriction. Use the interval test for 3D.
+//!   (within 1e-12; 1e-6 in `f32`). Anything else is rejected with an error on
+//!   `sector.pitch`: the report's "head-on" restriction. Use the interval test for 3D.
 //! - End positions only, no radii, plain floating point: this test is **not** claimed sound.
 //!   The sound test is [`test_motion_secondary`](crate::inclusion::test_motion_secondary).
 //!   Its `0` is "one sector inside the other", not "every command collides" (DESIGN §3).
