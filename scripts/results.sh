@@ -22,7 +22,7 @@ methods=bisect,orca,potential-field,straight
 run() {
     local name=$1; shift
     "$bin" compare "$name" --methods "$methods" --seed 1 --out "$out/$name" "$@" > /dev/null
-    tail -n +2 "$out/$name/compare.md" | sed 's/^# Comparison: /## /; s/^scenario:/Scenario:/' >> docs/results.md
+    sed 's/^# Comparison: /## /; s/^scenario:/Scenario:/' "$out/$name/compare.md" >> docs/results.md
     echo >> docs/results.md
 }
 run sphere --agents 200 --steps 1200
