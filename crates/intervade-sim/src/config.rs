@@ -108,6 +108,9 @@ pub struct IntervalParams {
     /// a little apart instead of skimming at contact distance, where nothing can be proved
     /// for the next step.
     pub buffer: f64,
+    /// Look-ahead (s) of the goal-directed choice among proved-free commands: commands
+    /// whose extrapolation meets a neighbour's predicted motion within it cost more. 0: off.
+    pub anticipation: f64,
 }
 
 impl Default for IntervalParams {
@@ -120,6 +123,7 @@ impl Default for IntervalParams {
             fallback: Fallback::MaxClearance,
             time_slices: 16,
             buffer: 0.1,
+            anticipation: 2.0,
         }
     }
 }

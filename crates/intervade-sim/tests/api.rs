@@ -95,3 +95,17 @@ fn method_names_round_trip() {
     assert_eq!("potential-field".parse::<MethodKind>().unwrap(), MethodKind::PotentialField);
     assert!("telepathy".parse::<MethodKind>().is_err());
 }
+
+#[test]
+fn head_on_pair_passes_each_other_with_proofs() {
+    // Two robots swapping places through each other's path, a pillar to one side: without a
+    // look-ahead in the choice they only slow down and meet at contact distance for good.
+    let mut sim = Simulation::new(SimConfig { method: MethodKind::Bisect, ..SimConfig::default() }).unwrap();
+    let l = holonomic(2.0, 0.125);
+    sim.add_agent(AgentSpec::cooperative(Vec3::new(-5.0, 0.0, 0.0), Vec3::new(5.0, 0.0, 0.0), 0.5, l)).unwrap();
+    sim.add_agent(AgentSpec::cooperative(Vec3::new(5.0, 0.0, 0.0), Vec3::new(-5.0, 0.0, 0.0), 0.5, l)).unwrap();
+    sim.add_agent(AgentSpec::sphere(Vec3::new(0.0, 3.0, 0.0), 1.0)).unwrap();
+    let m = sim.run(200).unwrap();
+    assert_eq!(m.reached, 2, "{m:#?}");
+    assert_eq!((m.collisions, m.guarantee_violations, m.empty_free_set_steps), (0, 0, 0), "{m:#?}");
+}

@@ -1,12 +1,13 @@
 //! The interval methods: the intervade core on the sensed neighbourhood.
 
+use super::anticipation::Anticipation;
 use super::secondaries::secondary;
 use super::Context;
 use crate::config::{MethodKind, SimConfig};
 use crate::error::SimError;
 use intervade::decide::{Buffers, SecondaryResult};
 use intervade::inclusion::TimeBisection;
-use intervade::{Command, CommandBox, Config, Method, Secondary};
+use intervade::{Command, CommandBox, Config, Method, Secondary, Strategy};
 
 /// The core's configuration for the run's interval method.
 pub(crate) fn core_config(c: &SimConfig) -> Config {
@@ -49,11 +50,15 @@ pub(crate) fn decide(
     let config = core_config(ctx.config);
     let buffered = Config { margin: config.margin + ctx.config.interval.buffer, ..config };
     let (agent, preferred) = (ctx.core_agent(i), ctx.preferred(i));
-    let mut d = intervade::decide(&agent, &preferred, &secondaries, &buffered, buffers)
+    let anticipate = ctx.config.interval.anticipation > 0.0 && config.strategy == Strategy::GoalDirected;
+    let look_ahead = anticipate.then(|| Anticipation::new(ctx, i, shared));
+    let cost = look_ahead.as_ref().map(|a| move |c: &Command| a.cost(c));
+    let cost = cost.as_ref().map(|f| f as &dyn Fn(&Command) -> f64);
+    let mut d = intervade::decide_with(&agent, &preferred, &secondaries, &buffered, buffers, cost)
         .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
     if d.fallback.is_some() && ctx.config.interval.buffer > 0.0 {
         let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
-        d = intervade::decide(&agent, &preferred, &secondaries, &config, buffers)
+        d = intervade::decide_with(&agent, &preferred, &secondaries, &config, buffers, cost)
             .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
     }
     Ok((d.command, d.proved_free, d.fallback.is_some()))

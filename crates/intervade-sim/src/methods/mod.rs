@@ -1,5 +1,6 @@
 //! The methods a cooperative agent may run, behind one call (`decide`).
 
+mod anticipation;
 mod interval;
 mod orca;
 mod potential;
