@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: every standard scenario compared across methods on one seed,
-# plus the 10k-agent swarm's real-time check. Takes about 10 minutes on 2 cores.
+# plus the 10k-agent swarm's real-time check. Takes about 6 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -q -p intervade-cli
@@ -16,7 +16,8 @@ methods=bisect,orca,potential-field,straight
     echo "table. Collisions count contact episodes of pairs involving a controlled agent; a guarantee"
     echo "violation is a contact during a step whose covering command was proved free"
     echo "(\`crates/intervade-sim/docs/cooperative.md\`). ORCA (\`dodgy_3d\`) is clamped to each"
-    echo "vehicle's limits after it chooses. \`sphere\` runs its first 200 agents for 1200 steps."
+    echo "vehicle's limits after it chooses. \`sphere\` and \`sphere-limited\` run 200 agents (instead of"
+    echo "812) for 1200 steps; \`swarm-10k\` runs 40 steps."
     echo
 } > docs/results.md
 run() {
@@ -26,8 +27,9 @@ run() {
     echo >> docs/results.md
 }
 run sphere --agents 200 --steps 1200
-for s in sphere-limited circle-2d crossing obstacles intruders predictable mixed; do run "$s"; done
-"$bin" simulate swarm-10k --method bisect --seed 1 --out "$out/swarm-10k" > /dev/null
+run sphere-limited --agents 200 --steps 1200
+for s in circle-2d crossing obstacles intruders predictable mixed; do run "$s"; done
+"$bin" simulate swarm-10k --method bisect --seed 1 --steps 40 --out "$out/swarm-10k" > /dev/null
 python3 - "$out/swarm-10k" >> docs/results.md <<'PY'
 import csv, json, sys
 d = sys.argv[1]
@@ -35,7 +37,7 @@ m = json.load(open(f"{d}/metrics.json"))
 walls = [float(r["wall_time_s"]) for r in csv.DictReader(open(f"{d}/series.csv"))]
 print("## swarm-10k (bisect)\n")
 print(f"{m['agents']} agents, {m['steps']} steps: collisions {m['collisions']}, guarantee violations "
-      f"{m['guarantee_violations']}, min separation ratio {m['min_separation_ratio']}, "
+      f"{m['guarantee_violations']}, min separation ratio {m['min_separation_ratio']:.3f}, "
       f"µs per agent-step median {m['us_per_agent_step_median']:.1f} / p99 {m['us_per_agent_step_p99']:.1f}; "
       f"wall time per step mean {sum(walls)/len(walls):.3f} s, max {max(walls):.3f} s "
       f"(the step is 0.25 s: real time while the max is below it).")
