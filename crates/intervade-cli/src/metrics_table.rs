@@ -33,7 +33,8 @@ pub fn metrics_table(rows: &[Metrics]) -> TextTable {
             m.guarantee_violations.to_string(),
             opt(m.min_separation_ratio, 3),
             format!("{:.1}%", 100.0 * m.reached_fraction),
-            format!("{:.2}", m.makespan_s),
+            // No makespan when nobody arrived: the metric's 0 would read as instant arrival.
+            opt((m.reached > 0).then_some(m.makespan_s), 2),
             opt(m.path_ratio, 3),
             m.empty_free_set_steps.to_string(),
             format!("{:.1}", m.us_per_agent_step_median),
