@@ -53,18 +53,20 @@ def test_facade_like_the_rust_doc_example() -> None:
     assert r.step == 0 and r.time == pytest.approx(0.125) and r.guarantee_violations == 0
     metrics = sim.run(100)
     assert metrics.guarantee_violations == 0 and metrics.collisions == 0
-    assert sim.steps_done == metrics.steps == 101 and sim.time == pytest.approx(101 * 0.125)
+    # Head-on with a pillar aside: both pass each other and arrive, which ends the run early.
+    assert metrics.reached == 2 and sim.all_reached()
+    assert sim.steps_done == metrics.steps <= 101 and sim.time == pytest.approx(metrics.steps * 0.125)
     assert [g.kind for g in sim.agents] == ["cooperative", "cooperative", "sphere"]
     assert sim.states().shape == (3, 6) and sim.positions().shape == (3, 3)
     np.testing.assert_array_equal(sim.states()[:, :3], sim.positions())
     assert sim.radii().tolist() == [0.5, 0.5, 1.0]
     t = sim.trajectories()
-    assert t.shape == (102, 3, 3)
+    assert t.shape == (metrics.steps + 1, 3, 3)
     np.testing.assert_array_equal(t[-1], sim.positions())
     np.testing.assert_array_equal(t[0, 0], [-5.0, 0.0, 0.0])
     s = sim.series()
     assert set(s) == {"min_separation_ratio", "mean_decision_us", "wall_time_s", "rounds", "collisions", "fallbacks"}
-    assert all(len(v) == 101 for v in s.values())
+    assert all(len(v) == metrics.steps for v in s.values())
     assert sim.agents[0].last_command is not None and sim.agents[2].last_command is None
     assert sim.config.method == "bisect"
     assert "Simulation(" in repr(sim)

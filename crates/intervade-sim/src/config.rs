@@ -123,7 +123,7 @@ impl Default for IntervalParams {
             fallback: Fallback::MaxClearance,
             time_slices: 16,
             buffer: 0.1,
-            anticipation: 2.0,
+            anticipation: 1.0,
         }
     }
 }
