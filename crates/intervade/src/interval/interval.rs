@@ -87,12 +87,6 @@ impl Interval {
         self.lo <= x && x <= self.hi
     }
 
-    /// Whether `other` is a subset of `self`.
-    #[inline]
-    pub fn contains_interval(self, other: Self) -> bool {
-        self.lo <= other.lo && other.hi <= self.hi
-    }
-
     /// Smallest interval containing both.
     #[inline]
     pub fn hull(self, other: Self) -> Self {

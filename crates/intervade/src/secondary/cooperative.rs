@@ -33,14 +33,7 @@ impl Cooperative {
         Ok(())
     }
 
-    /// Reachable sets up to `horizon`.
-    pub fn reach(&self, horizon: Real) -> Result<Reach, Error> {
-        let mut r = Reach::EMPTY;
-        self.reach_into(horizon, &mut r)?;
-        Ok(r)
-    }
-
-    /// As [`Cooperative::reach`], into `out`.
+    /// Reachable sets up to `horizon`, into `out`.
     pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let Some(c) = self.shared else { return self.mover.reach_into(horizon, out) };
         let steps = step_count(horizon, self.mover.dt)?;

@@ -95,14 +95,8 @@ impl RandomMover {
         crate::model::direction_enclosure(yaw, pitch).mul_interval(speed)
     }
 
-    /// Reachable sets up to `horizon` (error if it needs more than [`MAX_STEPS`] steps).
-    pub fn reach(&self, horizon: Real) -> Result<Reach, Error> {
-        let mut r = Reach::EMPTY;
-        self.reach_into(horizon, &mut r)?;
-        Ok(r)
-    }
-
-    /// As [`RandomMover::reach`], into `out`.
+    /// Reachable sets up to `horizon`, into `out` (error if it needs more than [`MAX_STEPS`]
+    /// steps).
     pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let steps = step_count(horizon, self.dt)?;
         let span = Span { dt: self.dt, steps, horizon, speed_max: self.limits.speed_max };
