@@ -100,6 +100,7 @@ impl intervade_config {
             fallback,
             time: TimeBisection { max_slices: self.max_slices },
             grid: self.grid,
+            refine: true,
         };
         // The core's field names already start with `config.`.
         config.validate().map_err(|e| Failure::core("", e))?;

@@ -6,16 +6,19 @@
 //! `U` is not a point, `B = max_boxes`, and `F = n` for the goal-directed strategy without a
 //! user cost (the fast path tests the preferred command against each secondary until one
 //! is not proved free), else `F = 0`:
-//! - bisect: `F + n·(1 + 2N)`  (test of `U`, then `N_d` bisections from each side);
+//! - bisect: `F + n·(1 + 2N) + n·C` (test of `U`, then `N_d` bisections from each side,
+//!   then with `refine` each of the `C = 2 + 6n + g^k` candidates against each secondary
+//!   whose collision box holds it; `C = 0` without `refine`);
 //! - seed:   `F + n·(1 + 4N)`  (test of `U`, then up to 4 tests per iteration: `[R]`,
 //!   `[L]`, `[LL]`, `[RR]`);
 //! - paving: `F + n + B·n`    (test of `U` per secondary, then each of at most `B` boxes
 //!   against every secondary not proved free on `U`).
 //!
-//! Candidate scoring (not inclusion tests) is bounded too: at most `2 + 6n + g^k` candidates
-//! for seed and bisect (`g = grid`, `k` = dimensions of `U` that are not points) and `2·B`
-//! for paving; each is scored once (a user cost call, or `n` clearance evaluations of 8 time
-//! slices each for the most-clearance strategy).
+//! Candidate scoring (not inclusion tests) is bounded too: at most `C = 2 + 6n + g^k`
+//! candidates for seed and bisect (`g = grid`, `k` = dimensions of `U` that are not points;
+//! bisect with `refine` streams them twice) and `2·B` for paving; each is scored once per
+//! pass (a user cost call, or `n` clearance evaluations of 8 time slices each for the
+//! most-clearance strategy).
 
 use intervade_core::secondary::ConstantVelocity;
 use intervade_core::{
@@ -54,10 +57,18 @@ fn bound(a: &Agent, config: &Config, n: usize, fast_path: bool) -> usize {
     let f = if fast_path && config.strategy == Strategy::GoalDirected { n } else { 0 };
     let dims = non_point_dims(a);
     match config.method {
-        Method::Bisect { steps } => f + n * (1 + 2 * dims.iter().map(|&d| steps[d]).sum::<usize>()),
+        Method::Bisect { steps } => {
+            let refined = if config.refine { candidates(a, config, n) } else { 0 };
+            f + n * (1 + 2 * dims.iter().map(|&d| steps[d]).sum::<usize>()) + n * refined
+        }
         Method::Seed { steps } => f + n * (1 + 4 * dims.iter().map(|&d| steps[d]).sum::<usize>()),
         Method::Paving { max_boxes, .. } => f + n + max_boxes * n,
     }
+}
+
+/// Candidates of one pass of seed or bisect: `2 + 6n + g^k`.
+fn candidates(a: &Agent, config: &Config, n: usize) -> usize {
+    2 + 6 * n + config.grid.pow(non_point_dims(a).len() as u32)
 }
 
 fn tests_of(a: &Agent, secondaries: &[Secondary], config: &Config) -> usize {
@@ -80,16 +91,22 @@ fn the_bound_is_reached_by_secondaries_undecided_everywhere() {
                 Method::Paving { eps: 1e-9, max_boxes: 200 },
             ] {
                 // Without the fast path (any strategy but goal-directed) the bound is exact.
-                let config = Config { method, strategy: Strategy::Fastest, ..Config::default() };
+                let config = Config { method, strategy: Strategy::Fastest, refine: false, ..Config::default() };
                 assert_eq!(tests_of(&a, &around, &config), bound(&a, &config, n, true), "{method:?}, n = {n}");
                 // Goal-directed: the fast path stops at the first secondary, which is not free.
-                let config = Config { method, ..Config::default() };
+                let config = Config { method, refine: false, ..Config::default() };
                 let got = tests_of(&a, &around, &config);
                 assert_eq!(got, 1 + bound(&a, &config, n, false), "{method:?}, n = {n}");
                 assert!(got <= bound(&a, &config, n, true));
                 if n == 1 {
                     assert_eq!(got, bound(&a, &config, n, true), "n = 1 reaches the full bound");
                 }
+                // Refinement: every candidate lies in every box and stops at the first test.
+                let refined = Config { refine: true, ..config };
+                let extra = if matches!(method, Method::Bisect { .. }) { candidates(&a, &config, n) } else { 0 };
+                let got_refined = tests_of(&a, &around, &refined);
+                assert_eq!(got_refined, got + extra, "{method:?}, n = {n}, refined");
+                assert!(got_refined <= bound(&a, &refined, n, true));
             }
         }
     }
@@ -105,7 +122,10 @@ fn the_fast_path_term_reaches_n() {
     for n in [2, 5, 8] {
         let mut around = vec![near_but_free(); n - 1];
         around.push(everywhere());
-        assert_eq!(tests_of(&a, &around, &config), n + (n - 1) + (1 + 2 * steps));
+        // Refinement: every candidate lies in the last box only (the others are free of U),
+        // so it has the faces of that one box: 2 + 6 + g^k candidates, one test each.
+        let refined = candidates(&a, &config, 1);
+        assert_eq!(tests_of(&a, &around, &config), n + (n - 1) + (1 + 2 * steps) + refined);
     }
 }
 
@@ -172,6 +192,7 @@ fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
             grid,
             strategy: strategies[rng.below(4)],
             horizon: DT * (1 + rng.below(4)) as f64,
+            refine: rng.below(2) == 0,
             ..Config::default()
         };
         let preferred = Command::new(rng.range(0.0, 2.0), rng.range(-1.0, 1.0), rng.range(-0.3, 0.3));
@@ -190,10 +211,10 @@ fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
         let mut ws = Workspace::<8, 512>::new();
         let d = decide_with(&a, &preferred, &around, &config, ws.buffers(), Some(&cost)).unwrap();
         assert!(d.tests <= bound(&a, &config, n, false), "case {case}: with a cost");
-        let k = non_point_dims(&a).len() as u32;
         let candidates = match config.method {
             Method::Paving { max_boxes, .. } => 2 * max_boxes,
-            _ => 2 + 6 * n + grid.pow(k),
+            Method::Bisect { .. } if config.refine => 2 * candidates(&a, &config, n),
+            _ => candidates(&a, &config, n),
         };
         assert!(calls.get() <= candidates, "case {case}: {} candidates > {candidates}", calls.get());
     }

@@ -108,9 +108,45 @@ pub struct IntervalParams {
     /// a little apart instead of skimming at contact distance, where nothing can be proved
     /// for the next step.
     pub buffer: f64,
+    /// Bisect: test candidates inside collision boxes on their own (`intervade::Config::refine`).
+    pub refine: bool,
     /// Look-ahead (s) of the goal-directed choice among proved-free commands: commands
     /// whose extrapolation meets a neighbour's predicted motion within it cost more. 0: off.
+    /// Used with `preference = "goal"` only (ORCA anticipates on its own).
     pub anticipation: f64,
+    /// The preferred command given to the strategy.
+    pub preference: Preference,
+}
+
+/// What an interval method's strategy is given as the preferred command: the proof decides
+/// what is allowed, this only what is wanted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Preference {
+    /// Straight to the goal at top speed.
+    Goal,
+    /// ORCA's reciprocal velocity (`SimConfig::orca`), clamped to the limits: ORCA proposes,
+    /// the interval method proves. ORCA plans with every radius enlarged by `buffer`, so that
+    /// what it proposes keeps the clearance the proof asks for (else the proof clips most
+    /// proposals, and a dense crowd jams).
+    Orca,
+}
+
+/// Parameters of ORCA, the peer (and the `orca` preference of the interval methods).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OrcaParams {
+    /// Time horizon (s) of the velocity obstacles.
+    pub time_horizon: f64,
+    /// Nearest sensed neighbours ORCA takes into account.
+    pub max_neighbours: usize,
+}
+
+impl Default for OrcaParams {
+    /// RVO2-3D's Sphere example: time horizon 10 s, 10 neighbours.
+    fn default() -> Self {
+        Self { time_horizon: 10.0, max_neighbours: 10 }
+    }
 }
 
 impl Default for IntervalParams {
@@ -123,7 +159,9 @@ impl Default for IntervalParams {
             fallback: Fallback::MaxClearance,
             time_slices: 16,
             buffer: 0.1,
+            refine: true,
             anticipation: 1.0,
+            preference: Preference::Orca,
         }
     }
 }
@@ -150,7 +188,7 @@ impl Default for PotentialParams {
 pub struct SimConfig {
     /// Step (s): each command is held this long.
     pub dt: f64,
-    /// Look-ahead of the interval methods and time horizon of ORCA (s), `>= dt`.
+    /// Look-ahead of the interval methods (s), `>= dt`.
     pub horizon: f64,
     /// Extra distance added to the sum of radii by the interval methods (m).
     pub margin: f64,
@@ -162,6 +200,8 @@ pub struct SimConfig {
     pub interval: IntervalParams,
     /// Potential-field parameters.
     pub potential: PotentialParams,
+    /// ORCA parameters.
+    pub orca: OrcaParams,
     /// Sensing noise.
     pub noise: Noise,
     /// Seed of every random stream (noise, random movers, generators).
@@ -170,8 +210,12 @@ pub struct SimConfig {
     pub max_rounds: usize,
     /// How a decider models cooperative neighbours that decide after it this step.
     pub undecided: UndecidedModel,
-    /// Most neighbours (movers) given to one decision: the nearest are kept, hits are counted.
+    /// Most neighbours (movers) given to one decision: the nearest are kept; a cut of one
+    /// within the interaction range is counted.
     pub max_neighbours: usize,
+    /// Movers this close (m) are seen even beyond the interaction range: ORCA and the choice
+    /// among proved-free commands look further ahead than the proof needs.
+    pub sensing_range: f64,
     /// A controlled agent has reached its goal once within this distance of it (m).
     pub goal_tolerance: f64,
     /// Record every agent's position at every step (`Simulation::trajectories`).
@@ -188,11 +232,13 @@ impl Default for SimConfig {
             strategy: Strategy::GoalDirected,
             interval: IntervalParams::default(),
             potential: PotentialParams::default(),
+            orca: OrcaParams::default(),
             noise: Noise::default(),
             seed: 0,
             max_rounds: 64,
             undecided: UndecidedModel::Yield,
             max_neighbours: 32,
+            sensing_range: 15.0,
             goal_tolerance: 0.5,
             record_trajectories: true,
         }

@@ -49,6 +49,11 @@ impl SimConfig {
         if self.max_rounds == 0 {
             return Err(SimError::new("config.max_rounds", "must be at least 1"));
         }
+        non_negative("config.sensing_range", self.sensing_range)?;
+        positive("config.orca.time_horizon", self.orca.time_horizon)?;
+        if self.orca.max_neighbours == 0 {
+            return Err(SimError::new("config.orca.max_neighbours", "must be at least 1"));
+        }
         if self.max_neighbours == 0 {
             return Err(SimError::new("config.max_neighbours", "must be at least 1"));
         }

@@ -59,7 +59,9 @@ mod simulation;
 mod spec;
 mod step;
 
-pub use config::{IntervalParams, MethodKind, Noise, PotentialParams, SimConfig, UndecidedModel};
+pub use config::{
+    IntervalParams, MethodKind, Noise, OrcaParams, PotentialParams, Preference, SimConfig, UndecidedModel,
+};
 pub use error::{ScenarioError, SimError};
 pub use limits::{clamp_velocity, holonomic};
 pub use metrics::{quantile, Metrics, StepSeries};

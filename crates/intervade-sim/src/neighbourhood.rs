@@ -2,7 +2,9 @@
 //! the horizon. A mover j is a neighbour of i when their distance is at most
 //! `rho_i + rho_j + margin + (s_i + s_j)·H` plus the sensing bounds (position noise, the
 //! motion over a delay, velocity noise over H): beyond it the core would prove it free anyway.
-//! The nearest `max_neighbours` are kept; a cut is counted, never silent.
+//! Movers within `sensing_range` are seen too (by ORCA and the choice of a command); the
+//! nearest `max_neighbours` are kept, and a cut of a mover within the interaction range is
+//! counted, never silent.
 
 use crate::broad_phase::Grid;
 use crate::config::{MethodKind, SimConfig};
@@ -41,7 +43,7 @@ pub(crate) fn neighbourhoods(c: &SimConfig, agents: &[SimAgent]) -> Vec<Near> {
         let probe = SimAgent { radius: r_max, speed_bound: s_max, ..a.clone() };
         pair_reach(c, a, &probe)
     };
-    let query = movers().filter(|a| a.is_cooperative()).map(widest).fold(0.0, f64::max);
+    let query = movers().filter(|a| a.is_cooperative()).map(widest).fold(c.sensing_range, f64::max);
     let grid = Grid::build(&positions, movers().map(|a| a.id), query);
     let obstacles: Vec<&SimAgent> = agents.iter().filter(|a| a.is_static()).collect();
     agents
@@ -51,18 +53,20 @@ pub(crate) fn neighbourhoods(c: &SimConfig, agents: &[SimAgent]) -> Vec<Near> {
                 return Near::default();
             }
             let p = a.state.position;
-            let mut found: Vec<(f64, usize)> = Vec::new();
+            // (distance, id, within the interaction range)
+            let mut found: Vec<(f64, usize, bool)> = Vec::new();
             grid.for_each_near(p, query, |j| {
                 let b = &agents[j];
                 let d = (b.state.position - p).norm();
-                if j != a.id && d <= pair_reach(c, a, b) {
-                    found.push((d, j));
+                let interacting = d <= pair_reach(c, a, b);
+                if j != a.id && (interacting || d <= c.sensing_range) {
+                    found.push((d, j, interacting));
                 }
             });
             found.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            let capped = found.len() > c.max_neighbours;
+            let capped = found.iter().skip(c.max_neighbours).any(|f| f.2);
             found.truncate(c.max_neighbours);
-            let reach = a.radius + c.margin + a.speed_bound * c.horizon + SLACK;
+            let reach = (a.radius + c.margin + a.speed_bound * c.horizon + SLACK).max(c.sensing_range);
             let extra = if c.method == MethodKind::PotentialField { c.potential.range } else { 0.0 };
             let near_obstacles = obstacles
                 .iter()
@@ -72,7 +76,8 @@ pub(crate) fn neighbourhoods(c: &SimConfig, agents: &[SimAgent]) -> Vec<Near> {
                 })
                 .map(|o| o.id)
                 .collect();
-            Near { movers: found.into_iter().map(|(_, j)| j).collect(), obstacles: near_obstacles, capped }
+            let interacting = found.iter().filter(|f| f.2).map(|f| f.1).collect();
+            Near { movers: found.into_iter().map(|f| f.1).collect(), interacting, obstacles: near_obstacles, capped }
         })
         .collect()
 }

@@ -67,7 +67,7 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         .iter()
         .map(|n| {
             if interval {
-                n.movers.iter().copied().filter(|&j| sim.agents[j].is_cooperative()).collect()
+                n.interacting.iter().copied().filter(|&j| sim.agents[j].is_cooperative()).collect()
             } else {
                 Vec::new()
             }

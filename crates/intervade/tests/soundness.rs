@@ -23,10 +23,17 @@ use std::sync::Mutex;
 
 const COMMANDS_PER_PROBLEM: usize = 40;
 const MOTIONS_PER_COMMAND: usize = 3;
+/// Decisions toward other random preferences per problem: they exercise the refinement
+/// (bisect), whose choices lie inside collision boxes and are proved one by one.
+const REFINED_DECISIONS: usize = 4;
+
+/// Proved-free (command, motion) samples checked, of which from a refined choice, and the
+/// least clearance among them.
+type Checked = (usize, usize, f64);
 
 /// Checks one random problem with `method`, `far` (m) from the origin at most; returns the
-/// number of (command, motion) samples and the least clearance `dist − reach` among them.
-fn check(seed: u64, method: Method, far: f64) -> Result<(usize, f64), TestCaseError> {
+/// samples checked (see [`Checked`]).
+fn check(seed: u64, method: Method, far: f64) -> Result<Checked, TestCaseError> {
     let mut rng = Rng::new(seed);
     let problem = Problem::random_at(&mut rng, Mix::All, far);
     let secondaries = problem.secondaries();
@@ -37,30 +44,39 @@ fn check(seed: u64, method: Method, far: f64) -> Result<(usize, f64), TestCaseEr
     let mut ws = Workspace::<8, 256>::new();
     let fast = decide(&problem.agent, &preferred, &secondaries, &config, ws.buffers()).unwrap();
     // A user cost skips the fast path, so the whole free set is computed and sampled.
-    let target = preferred.velocity();
-    let cost = |c: &Command| {
-        let d = c.velocity() - target;
-        d.dot(d)
+    let toward = |target: Command| {
+        move |c: &Command| {
+            let d = c.velocity() - target.velocity();
+            d.dot(d)
+        }
     };
+    let mut other = Workspace::<8, 256>::new();
+    let mut refined_decisions = Vec::with_capacity(REFINED_DECISIONS);
+    for _ in 0..REFINED_DECISIONS {
+        let cost = toward(command_in(&mut rng, &u));
+        let d = decide_with(&problem.agent, &preferred, &secondaries, &config, other.buffers(), Some(&cost)).unwrap();
+        refined_decisions.push(d);
+    }
+    let cost = toward(preferred);
     let d = decide_with(&problem.agent, &preferred, &secondaries, &config, ws.buffers(), Some(&cost)).unwrap();
     let results = &ws.results()[..secondaries.len()];
     let free_boxes = &ws.free_boxes()[..d.free_boxes];
-    let (mut samples, mut least) = (0, f64::INFINITY);
-    for i in 0..COMMANDS_PER_PROBLEM {
-        let c = match i {
-            0 => fast.command,
-            1 => d.command,
-            _ => command_in(&mut rng, &u),
-        };
-        let proved = match (i, method) {
-            (0, _) => fast.proved_free,
-            (1, _) => d.proved_free,
-            (_, Method::Paving { .. }) => in_free_boxes(free_boxes, &c),
+    let decisions = [fast, d].into_iter().chain(refined_decisions);
+    let chosen = decisions.map(|d| (d.command, d.proved_free));
+    let drawn = (0..COMMANDS_PER_PROBLEM).map(|_| command_in(&mut rng, &u)).collect::<Vec<_>>();
+    let drawn = drawn.into_iter().map(|c| {
+        let proved = match method {
+            Method::Paving { .. } => in_free_boxes(free_boxes, &c),
             _ => free_of_boxes(results, &c),
         };
+        (c, proved)
+    });
+    let (mut samples, mut refined, mut least) = (0, 0, f64::INFINITY);
+    for (c, proved) in chosen.chain(drawn) {
         if !proved {
             continue;
         }
+        let by_refinement = matches!(method, Method::Bisect { .. }) && !free_of_boxes(results, &c);
         // The checker's f64 view of the same numbers (exact conversions).
         let v = velocity(&c);
         let (start, horizon) = (p3(problem.agent.state.position), wide(problem.horizon));
@@ -74,56 +90,60 @@ fn check(seed: u64, method: Method, far: f64) -> Result<(usize, f64), TestCaseEr
                     "seed {seed}: command {c:?} proved free by {method:?} comes within {dist} < {reach}"
                 );
                 samples += 1;
+                refined += usize::from(by_refinement);
                 least = least.min(dist - reach);
             }
         }
     }
-    Ok((samples, least))
+    Ok((samples, refined, least))
 }
 
 /// Runs `cases` random problems (times `INTERVADE_SOUNDNESS_SCALE`, default 1, for a deeper
-/// run with the same seed) and requires `min_samples` proved-free samples (scaled alike).
-fn run(method: Method, far: f64, cases: u32, min_samples: usize) {
+/// run with the same seed) and requires `min_samples` proved-free samples, `min_refined` of
+/// them from refined choices (scaled alike).
+fn run(method: Method, far: f64, cases: u32, min_samples: usize, min_refined: usize) {
     let scale: u32 = std::env::var("INTERVADE_SOUNDNESS_SCALE").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
-    let (cases, min_samples) = (cases * scale, min_samples * scale as usize);
+    let (cases, min_samples, min_refined) = (cases * scale, min_samples * scale as usize, min_refined * scale as usize);
     let config = RunnerConfig { cases, failure_persistence: None, ..RunnerConfig::default() };
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]);
     let mut runner = TestRunner::new_with_rng(config, rng);
-    let total = AtomicUsize::new(0);
+    let (total, refined) = (AtomicUsize::new(0), AtomicUsize::new(0));
     let least = Mutex::new(f64::INFINITY);
     runner
         .run(&any::<u64>(), |seed| {
-            let (samples, clearance) = check(seed, method, far)?;
+            let (samples, by_refinement, clearance) = check(seed, method, far)?;
             total.fetch_add(samples, Ordering::Relaxed);
+            refined.fetch_add(by_refinement, Ordering::Relaxed);
             let mut least = least.lock().unwrap();
             *least = least.min(clearance);
             Ok(())
         })
         .unwrap();
-    let total = total.into_inner();
+    let (total, refined) = (total.into_inner(), refined.into_inner());
     let real = std::any::type_name::<intervade::Real>();
     let least = least.into_inner().unwrap();
     println!(
-        "{method:?}, Real = {real}, within {far} m of the origin: {cases} problems, {total} proved-free samples, \
-         least clearance {least:.3e} m"
+        "{method:?}, Real = {real}, within {far} m of the origin: {cases} problems, {total} proved-free samples \
+         ({refined} from refined choices), least clearance {least:.3e} m"
     );
     assert!(total >= min_samples, "only {total} proved-free samples checked (want {min_samples})");
+    assert!(refined >= min_refined, "only {refined} samples from refined choices (want {min_refined})");
 }
 
 #[test]
 fn bisect_never_proves_a_colliding_command_free() {
-    run(Method::Bisect { steps: [10, 10, 10] }, 0.0, 1500, 50_000);
+    run(Method::Bisect { steps: [10, 10, 10] }, 0.0, 1500, 50_000, 1_000);
 }
 
 #[test]
 fn paving_never_proves_a_colliding_command_free() {
-    run(Method::Paving { eps: 0.05, max_boxes: 200 }, 0.0, 1500, 50_000);
+    run(Method::Paving { eps: 0.05, max_boxes: 200 }, 0.0, 1500, 50_000, 0);
 }
 
 /// Far from the origin the rounding of coordinates is coarse (in `f32`, 1 ulp is 4.9e-4 m at
 /// 5 km, against bodies of 0.05 to 0.6 m): outward rounding must still cover it.
 #[test]
 fn far_from_the_origin_proofs_stay_sound() {
-    run(Method::Bisect { steps: [10, 10, 10] }, 5_000.0, 500, 5_000);
-    run(Method::Paving { eps: 0.05, max_boxes: 200 }, 5_000.0, 500, 5_000);
+    run(Method::Bisect { steps: [10, 10, 10] }, 5_000.0, 500, 5_000, 100);
+    run(Method::Paving { eps: 0.05, max_boxes: 200 }, 5_000.0, 500, 5_000, 0);
 }

@@ -71,6 +71,7 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
         fallback: c.fallback,
         time: TimeBisection { max_slices: c.time_slices },
         grid: c.grid,
+        refine: true,
     };
     config.validate().map_err(|e| core_error("config", e))?;
     Ok(config)

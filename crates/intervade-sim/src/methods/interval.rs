@@ -3,7 +3,7 @@
 use super::anticipation::Anticipation;
 use super::secondaries::secondary;
 use super::Context;
-use crate::config::{MethodKind, SimConfig};
+use crate::config::{MethodKind, Preference, SimConfig};
 use crate::error::SimError;
 use intervade::decide::{Buffers, SecondaryResult};
 use intervade::inclusion::TimeBisection;
@@ -26,6 +26,7 @@ pub(crate) fn core_config(c: &SimConfig) -> Config {
         fallback: p.fallback,
         time: TimeBisection { max_slices: p.time_slices },
         grid: p.grid,
+        refine: p.refine,
     }
 }
 
@@ -37,9 +38,9 @@ pub(crate) fn decide(
     assume_yield: bool,
 ) -> Result<(Command, bool, bool), SimError> {
     let near = &ctx.near[i];
-    let mut secondaries: Vec<Secondary> = Vec::with_capacity(near.movers.len() + near.obstacles.len());
-    for &j in near.movers.iter().chain(&near.obstacles) {
-        secondaries.push(secondary(ctx, i, j, shared, assume_yield)?);
+    let mut secondaries: Vec<Secondary> = Vec::with_capacity(near.interacting.len() + near.obstacles.len());
+    for &j in near.interacting.iter().chain(&near.obstacles) {
+        secondaries.push(secondary(ctx, i, j, shared, assume_yield, ctx.config.interval.buffer)?);
     }
     let n = secondaries.len();
     let boxes = if ctx.config.method == MethodKind::Paving { ctx.config.interval.max_boxes } else { 0 };
@@ -48,15 +49,28 @@ pub(crate) fn decide(
     let (mut free, mut stack) = (vec![empty; boxes], vec![empty; boxes]);
     let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
     let config = core_config(ctx.config);
-    let buffered = Config { margin: config.margin + ctx.config.interval.buffer, ..config };
-    let (agent, preferred) = (ctx.core_agent(i), ctx.preferred(i));
-    let anticipate = ctx.config.interval.anticipation > 0.0 && config.strategy == Strategy::GoalDirected;
+    let agent = ctx.core_agent(i);
+    let preferred = match ctx.config.interval.preference {
+        Preference::Goal => ctx.preferred(i),
+        Preference::Orca => crate::limits::clamp_velocity(
+            &agent,
+            super::orca::velocity(ctx, i, ctx.config.interval.buffer),
+            ctx.config.dt,
+        ),
+    };
+    let anticipate = ctx.config.interval.anticipation > 0.0
+        && config.strategy == Strategy::GoalDirected
+        && ctx.config.interval.preference == Preference::Goal;
     let look_ahead = anticipate.then(|| Anticipation::new(ctx, i, shared));
     let cost = look_ahead.as_ref().map(|a| move |c: &Command| a.cost(c));
     let cost = cost.as_ref().map(|f| f as &dyn Fn(&Command) -> f64);
-    let mut d = intervade::decide_with(&agent, &preferred, &secondaries, &buffered, buffers, cost)
+    let mut d = intervade::decide_with(&agent, &preferred, &secondaries, &config, buffers, cost)
         .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
     if d.fallback.is_some() && ctx.config.interval.buffer > 0.0 {
+        secondaries.clear();
+        for &j in near.interacting.iter().chain(&near.obstacles) {
+            secondaries.push(secondary(ctx, i, j, shared, assume_yield, 0.0)?);
+        }
         let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
         d = intervade::decide_with(&agent, &preferred, &secondaries, &config, buffers, cost)
             .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;

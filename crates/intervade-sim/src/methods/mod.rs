@@ -30,9 +30,12 @@ pub(crate) struct Outcome {
 /// A cooperative agent's neighbourhood this step (ids, nearest first).
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Near {
+    /// Movers seen (within the interaction or the sensing range).
     pub(crate) movers: Vec<usize>,
+    /// The movers within the interaction range: those a proof must cover.
+    pub(crate) interacting: Vec<usize>,
     pub(crate) obstacles: Vec<usize>,
-    /// The mover list was cut to `max_neighbours`.
+    /// The mover list was cut to `max_neighbours`, dropping an interacting mover.
     pub(crate) capped: bool,
 }
 
@@ -84,7 +87,7 @@ pub(crate) fn decide(
     let dt = ctx.config.dt;
     let (command, proved_free, fallback) = match ctx.config.method {
         MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving => interval::decide(ctx, i, shared, assume_yield)?,
-        MethodKind::Orca => (clamp_velocity(&ctx.core_agent(i), orca::velocity(ctx, i), dt), false, false),
+        MethodKind::Orca => (clamp_velocity(&ctx.core_agent(i), orca::velocity(ctx, i, 0.0), dt), false, false),
         MethodKind::PotentialField => {
             (clamp_velocity(&ctx.core_agent(i), potential::velocity(ctx, i), dt), false, false)
         }

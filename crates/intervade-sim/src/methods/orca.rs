@@ -1,7 +1,8 @@
 //! ORCA through `dodgy_3d` (a Rust port of RVO2-3D), the peer of the comparison.
 //!
-//! ORCA agents get the same radius, top speed and time horizon (`SimConfig::horizon`) as the
-//! interval methods, and see the same neighbours (point estimates of the sensed values).
+//! ORCA agents get the same radius and top speed as the interval methods, RVO2's time horizon
+//! and neighbour count (`SimConfig::orca`), and see the nearest of the same sensed neighbours
+//! (point estimates of the sensed values).
 //! Cooperative neighbours share the avoidance (responsibility 1 each, RVO2's reciprocity);
 //! random and predictable movers and obstacles do not reciprocate (responsibility 0, so the
 //! agent takes all of it). `dodgy_3d` has no 3D obstacles: a sphere is a still agent, a box
@@ -21,27 +22,28 @@ fn g(v: Vec3) -> G {
     G::new(v.x as f32, v.y as f32, v.z as f32)
 }
 
-/// ORCA's new velocity for agent `i` (before clamping to the limits).
-pub(crate) fn velocity(ctx: &Context, i: usize) -> Vec3 {
+/// ORCA's new velocity for agent `i` (before clamping to the limits), planning with every
+/// radius enlarged by `inflate` (m).
+pub(crate) fn velocity(ctx: &Context, i: usize, inflate: f64) -> Vec3 {
     let me = &ctx.agents[i];
     let origin = me.state.position;
     // Relative coordinates: f32 keeps its precision near the agent.
     let agent = OrcaAgent {
         position: G::ZERO,
         velocity: g(me.velocity()),
-        radius: me.radius as f32,
+        radius: (me.radius + inflate) as f32,
         avoidance_responsibility: 1.0,
     };
     let near = &ctx.near[i];
     let mut neighbours: Vec<Cow<OrcaAgent>> = Vec::with_capacity(near.movers.len() + near.obstacles.len());
-    for &j in &near.movers {
+    for &j in near.movers.iter().take(ctx.config.orca.max_neighbours) {
         let s = ctx.sense(i, j);
         let other = &ctx.agents[j];
         let responsibility = if matches!(other.kind, AgentKind::Cooperative) { 1.0 } else { 0.0 };
         neighbours.push(Cow::Owned(OrcaAgent {
             position: g(s.position - origin),
             velocity: g(s.velocity),
-            radius: other.radius as f32,
+            radius: (other.radius + inflate) as f32,
             avoidance_responsibility: responsibility,
         }));
     }
@@ -50,12 +52,12 @@ pub(crate) fn velocity(ctx: &Context, i: usize) -> Vec3 {
         neighbours.push(Cow::Owned(OrcaAgent {
             position: g(c - origin),
             velocity: G::ZERO,
-            radius: r as f32,
+            radius: (r + inflate) as f32,
             avoidance_responsibility: 0.0,
         }));
     }
     let preferred = g(ctx.preferred(i).velocity());
-    let options = AvoidanceOptions { time_horizon: ctx.config.horizon as f32 };
+    let options = AvoidanceOptions { time_horizon: ctx.config.orca.time_horizon as f32 };
     let v = agent.compute_avoiding_velocity(
         &neighbours,
         preferred,

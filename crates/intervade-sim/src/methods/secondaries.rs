@@ -15,7 +15,9 @@ pub(crate) fn secondary<'w>(
     j: usize,
     shared: &[Option<Command>],
     assume_yield: bool,
+    buffer: f64,
 ) -> Result<Secondary<'w>, SimError> {
+    let margin = pair_margin(ctx, i, j, buffer);
     let t = &ctx.agents[j];
     let dt = ctx.config.dt;
     let motion = match &t.kind {
@@ -38,7 +40,8 @@ pub(crate) fn secondary<'w>(
             Motion::Cooperative(Cooperative { mover, shared: shared[j].or_else(assumed) })
         }
     };
-    Secondary::new(motion, t.radius).map_err(|e| SimError::core(&format!("agents[{i}].neighbour[{j}]"), e))
+    let radius = t.radius + margin;
+    Secondary::new(motion, radius).map_err(|e| SimError::core(&format!("agents[{i}].neighbour[{j}]"), e))
 }
 
 /// The command a yielding neighbour can always take: its heading held, at the least speed
@@ -50,4 +53,30 @@ fn braking(mover: &RandomMover) -> Command {
     let l = &mover.limits;
     let speed = (s.speed.lo - l.accel_max * mover.dt).max(l.speed_min);
     Command::new(speed, s.yaw.mid(), s.pitch.mid())
+}
+
+/// The clearance kept from `j` on top of the radii (m). From afar, the buffer. A pair already
+/// within it may close to half its gap, down to a floor of a tenth of the buffer, and a pair
+/// within the floor (after a fallback) may not close at all: gaps never shrink to nothing,
+/// where not even holding still could be proved for the next step.
+fn pair_margin(ctx: &Context, i: usize, j: usize, buffer: f64) -> f64 {
+    if buffer <= 0.0 {
+        return 0.0;
+    }
+    let me = ctx.agents[i].state.position;
+    let t = &ctx.agents[j];
+    let gap = match t.kind {
+        AgentKind::Static(_) => {
+            let (q, r) = super::obstacle_closest(t, me);
+            (me - q).norm() - r
+        }
+        _ => {
+            let b = ctx.sense(i, j).position_box;
+            (b - intervade::IBox3::point(me)).norm2_lower().sqrt() - t.radius
+        }
+    } - ctx.agents[i].radius;
+    let floor = 0.1 * buffer;
+    // The slack keeps the margin below the gap despite the rounding of the distance.
+    let kept = (0.5 * gap).max(gap.min(floor)) - 1e-9 * (1.0 + me.norm());
+    kept.clamp(0.0, buffer)
 }

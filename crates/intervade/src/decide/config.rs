@@ -76,6 +76,10 @@ pub struct Config {
     pub time: TimeBisection,
     /// Candidates per dimension of the grid over `U` (seed and bisect).
     pub grid: usize,
+    /// Bisect: test a candidate that lies inside collision boxes on its own against those
+    /// secondaries (the boxes are hulls, so it may still be free). Costs at most one test
+    /// per candidate and secondary; off, the free set is `U` minus the boxes.
+    pub refine: bool,
 }
 
 impl Default for Config {
@@ -89,6 +93,7 @@ impl Default for Config {
             fallback: Fallback::MaxClearance,
             time: TimeBisection::default(),
             grid: 5,
+            refine: true,
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The façade: one primary, its secondaries, a configuration → one command (DESIGN §5).
 
-use super::candidates::{for_each_box_candidate, for_each_paving_candidate, free_of_boxes};
+use super::candidates::{for_each_box_candidate, for_each_paving_candidate, free_of_boxes, outside};
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
@@ -130,6 +130,20 @@ pub fn decide_with<'s>(
                     consider(&problem, c);
                 }
             });
+            if config.refine && !seed {
+                // A candidate inside some collision boxes may still be free: the boxes are
+                // hulls. Test it alone against those secondaries, when it would beat the best.
+                for_each_box_candidate(&u, &target, &current, results, config.grid, |c| {
+                    let s = score(&problem, &c);
+                    if best.is_some_and(|(b, _)| s >= b) || free_of_boxes(results, &c) {
+                        return;
+                    }
+                    let inside = |j: usize| results[j].collision_box.as_ref().is_some_and(|b| !outside(b, &c));
+                    if problem.free_of(&CommandBox::point(c), inside) {
+                        best = Some((s, c));
+                    }
+                });
+            }
         }
         Method::Paving { eps, max_boxes } => {
             for (j, r) in results.iter_mut().enumerate() {

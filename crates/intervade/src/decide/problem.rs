@@ -99,6 +99,13 @@ impl<'a, 's> Problem<'a, 's> {
         all
     }
 
+    /// Whether box `b` is proved free of every secondary `j` with `active(j)`, stopping at the
+    /// first that is not.
+    pub(crate) fn free_of(&mut self, b: &CommandBox, active: impl Fn(usize) -> bool) -> bool {
+        let motion = self.motion(b);
+        (0..self.secondaries.len()).filter(|&j| active(j)).all(|j| self.test_motion(&motion, j).is_free())
+    }
+
     /// Lower bound of the smallest clearance of command `c` over all secondaries (m); stops
     /// early, returning a value `<= floor`, once it is known not to exceed `floor`.
     pub(crate) fn clearance(&self, c: &Command, floor: Real) -> Real {
