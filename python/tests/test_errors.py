@@ -61,6 +61,8 @@ BAD_VALUES = [
     ("unknown strategy", lambda: iv.Config(strategy="closest"), "config.strategy"),
     ("unknown method", lambda: iv.Config(method="rrt"), "config.method"),
     ("unknown fallback", lambda: iv.Config(fallback="panic"), "config.fallback"),
+    ("unknown continuation", lambda: iv.Config(continuation="coast"), "config.continuation"),
+    ("continuation spelled as the Rust variant", lambda: iv.Config(continuation="Brake"), "config.continuation"),
     ("negative dt", lambda: iv.Config(dt=-0.1), "config.dt"),
     ("horizon below dt", lambda: iv.Config(dt=0.2, horizon=0.1), "config.horizon"),
     ("negative margin", lambda: iv.Config(margin=-1.0), "config.margin"),
@@ -70,7 +72,7 @@ BAD_VALUES = [
     ("no paving boxes", lambda: iv.Config(method="paving", max_boxes=0), "config.method.max_boxes"),
     ("grid 0", lambda: iv.Config(grid=0), "config.grid"),
     ("time slices 0", lambda: iv.Config(time_slices=0), "config.time.max_slices"),
-    ("horizon beyond a random mover's 8 steps",
+    ("horizon beyond a random mover's MAX_STEPS steps",
      lambda: iv.decide(AGENT, CMD, [iv.Secondary.random(iv.AgentState((1, 0, 0)), LIM, 0.01, 0.5)],
                        iv.Config(horizon=1.0)), "horizon"),
     ("sim config negative dt", lambda: iv.SimConfig(dt=-1.0), "config.dt"),
@@ -110,6 +112,9 @@ BAD_TYPES = [
     ("config not a Config", lambda: iv.decide(AGENT, CMD, [], "bisect"), "config"),
     ("cost not callable", lambda: iv.decide(AGENT, CMD, [], cost=3), "cost"),
     ("dt a string", lambda: iv.Config(dt="0.1"), "dt"),
+    ("refine a string", lambda: iv.Config(refine="yes"), "refine"),
+    ("continuation not a string", lambda: iv.Config(continuation=1), "continuation"),
+    ("brakes_after a string", lambda: iv.Secondary.cooperative(STATE, LIM, 0.1, 0.5, brakes_after="yes"), "brakes_after"),
     ("sim config wrong type", lambda: iv.SimConfig(dt="fast"), "config.dt"),
     ("states a string", lambda: iv.decide_batch("abc", LIM), "states"),
 ]
@@ -123,6 +128,13 @@ def test_wrong_types_raise_type_errors_naming_the_field(what, call, field) -> No
     # ("while processing 'speed'", shown in tracebacks).
     text = " ".join([str(e.value), *getattr(e.value, "__notes__", [])])
     assert field in text, f"{what}: {text}"
+
+
+def test_unknown_continuation_lists_the_accepted_values() -> None:
+    with pytest.raises(iv.IntervadeError) as e:
+        iv.Config(continuation="coast")
+    assert e.value.field == "config.continuation"
+    assert "coast" in e.value.reason and "hold, brake" in e.value.reason
 
 
 def test_cost_errors_propagate() -> None:

@@ -90,7 +90,7 @@ pub extern "C" fn intervade_test_box_secondary(
         let prepared = s.prepare(config.horizon).map_err(|e| Failure::core("secondary", e))?;
         // Sum of radii plus margin, rounded up as the core's decision does: never underestimated.
         let reach = ((agent.radius + prepared.radius).next_up() + config.margin).next_up();
-        let motion = PrimaryMotion { position: agent.state.position, velocity: b.velocity_enclosure() };
+        let motion = PrimaryMotion { position: agent.state.position, velocity: b.velocity_enclosure(), then: None };
         let r = test_motion_secondary(&motion, &prepared, reach, config.horizon, config.time);
         crate::ptr::write(out, "out", inclusion_code(r))
     })

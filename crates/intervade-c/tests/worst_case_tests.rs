@@ -7,14 +7,14 @@
 //! user cost (the fast path tests the preferred command against each secondary until one
 //! is not proved free), else `F = 0`:
 //! - bisect: `F + n·(1 + 2N) + n·C` (test of `U`, then `N_d` bisections from each side,
-//!   then with `refine` each of the `C = 2 + 6n + g^k` candidates against each secondary
+//!   then with `refine` each of the `C = 3 + 6n + g^k` candidates against each secondary
 //!   whose collision box holds it; `C = 0` without `refine`);
 //! - seed:   `F + n·(1 + 4N)`  (test of `U`, then up to 4 tests per iteration: `[R]`,
 //!   `[L]`, `[LL]`, `[RR]`);
 //! - paving: `F + n + B·n`    (test of `U` per secondary, then each of at most `B` boxes
 //!   against every secondary not proved free on `U`).
 //!
-//! Candidate scoring (not inclusion tests) is bounded too: at most `C = 2 + 6n + g^k`
+//! Candidate scoring (not inclusion tests) is bounded too: at most `C = 3 + 6n + g^k`
 //! candidates for seed and bisect (`g = grid`, `k` = dimensions of `U` that are not points;
 //! bisect with `refine` streams them twice) and `2·B` for paving; each is scored once per
 //! pass (a user cost call, or `n` clearance evaluations of 8 time slices each for the
@@ -66,9 +66,9 @@ fn bound(a: &Agent, config: &Config, n: usize, fast_path: bool) -> usize {
     }
 }
 
-/// Candidates of one pass of seed or bisect: `2 + 6n + g^k`.
+/// Candidates of one pass of seed or bisect: `3 + 6n + g^k`.
 fn candidates(a: &Agent, config: &Config, n: usize) -> usize {
-    2 + 6 * n + config.grid.pow(non_point_dims(a).len() as u32)
+    3 + 6 * n + config.grid.pow(non_point_dims(a).len() as u32)
 }
 
 fn tests_of(a: &Agent, secondaries: &[Secondary], config: &Config) -> usize {
@@ -123,7 +123,7 @@ fn the_fast_path_term_reaches_n() {
         let mut around = vec![near_but_free(); n - 1];
         around.push(everywhere());
         // Refinement: every candidate lies in the last box only (the others are free of U),
-        // so it has the faces of that one box: 2 + 6 + g^k candidates, one test each.
+        // so it has the faces of that one box: 3 + 6 + g^k candidates, one test each.
         let refined = candidates(&a, &config, 1);
         assert_eq!(tests_of(&a, &around, &config), n + (n - 1) + (1 + 2 * steps) + refined);
     }

@@ -3,7 +3,7 @@
 use crate::error::SimError;
 use core::fmt;
 use core::str::FromStr;
-use intervade::{Fallback, Strategy};
+use intervade::{Continuation, Fallback, Strategy};
 use serde::{Deserialize, Serialize};
 
 /// How the controlled (cooperative) agents choose their commands in a run.
@@ -116,6 +116,10 @@ pub struct IntervalParams {
     pub anticipation: f64,
     /// The preferred command given to the strategy.
     pub preference: Preference,
+    /// What a decision assumes of its agent after the step (`intervade::Continuation`); with
+    /// `brake`, cooperative neighbours are taken to brake after their step too (the
+    /// protocol's contingency, `docs/cooperative.md`).
+    pub continuation: Continuation,
 }
 
 /// What an interval method's strategy is given as the preferred command: the proof decides
@@ -162,6 +166,7 @@ impl Default for IntervalParams {
             refine: true,
             anticipation: 1.0,
             preference: Preference::Orca,
+            continuation: Continuation::Hold,
         }
     }
 }

@@ -15,7 +15,7 @@ pub mod model;
 pub mod real;
 pub mod secondary;
 
-pub use decide::{decide, decide_with, Config, Decision, Fallback, Method, Strategy, Workspace};
+pub use decide::{decide, decide_with, Config, Continuation, Decision, Fallback, Method, Strategy, Workspace};
 pub use error::Error;
 pub use interval::{IBox3, Inclusion, Interval};
 pub use model::{Agent, AgentState, Command, CommandBox, Limits, Sector, Vec3};

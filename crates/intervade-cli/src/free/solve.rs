@@ -3,7 +3,8 @@
 use crate::cli_error::{CliError, CliResult};
 use crate::problem::Problem;
 use intervade::decide::{Buffers, SecondaryResult};
-use intervade::inclusion::{test_motion_secondary, PrimaryMotion, TimeBisection, MAX_SLICES};
+use intervade::decide::primary_motion;
+use intervade::inclusion::{test_motion_secondary, TimeBisection, MAX_SLICES};
 use intervade::{decide_with, Command, CommandBox, Decision, IBox3, Inclusion, Method, Secondary};
 
 /// The outcome of one decision, with what the output and the figure need.
@@ -45,10 +46,7 @@ pub fn solve(p: &Problem) -> CliResult<Solved> {
         .collect::<Result<_, _>>()
         .map_err(|e| CliError::field(e.field, e.reason))?;
     let reach_bounds = prepared.iter().map(|s| s.bounds(p.config.horizon)).collect();
-    let motion = PrimaryMotion {
-        position: p.agent.state.position,
-        velocity: CommandBox::point(decision.command).velocity_enclosure(),
-    };
+    let motion = primary_motion(&p.agent, &CommandBox::point(decision.command), &p.config);
     let check = prepared
         .iter()
         .map(|s| {

@@ -20,6 +20,7 @@ pub(crate) fn core_config(c: &SimConfig) -> Config {
     Config {
         dt: c.dt,
         horizon: c.horizon,
+        continuation: p.continuation,
         margin: c.margin,
         method,
         strategy: c.strategy,

@@ -6,7 +6,7 @@ use super::Context;
 use crate::error::SimError;
 use crate::spec::{AgentKind, Path, Shape};
 use intervade::secondary::{ConstantVelocity, Cooperative, Motion, Obstacle, RandomMover, Waypoints};
-use intervade::{Command, Secondary};
+use intervade::{Command, Continuation, Secondary};
 
 /// The secondary that agent `i` sees for agent `j`.
 pub(crate) fn secondary<'w>(
@@ -37,7 +37,8 @@ pub(crate) fn secondary<'w>(
         AgentKind::Cooperative => {
             let mover = RandomMover { state: ctx.sense(i, j).state, limits: t.limits, dt };
             let assumed = || assume_yield.then(|| braking(&mover));
-            Motion::Cooperative(Cooperative { mover, shared: shared[j].or_else(assumed) })
+            let brakes_after = ctx.config.interval.continuation == Continuation::Brake;
+            Motion::Cooperative(Cooperative { mover, shared: shared[j].or_else(assumed), brakes_after })
         }
     };
     let radius = t.radius + margin;

@@ -18,8 +18,9 @@ pub(crate) fn free_of_boxes(results: &[SecondaryResult], c: &Command) -> bool {
 }
 
 /// Calls `f` on candidates for the seed and bisect methods: `target` (the preferred
-/// command in `U`), `current`, the faces of each collision box around `target`, and a
-/// `grid`-point lattice over `U`.
+/// command in `U`), `current`, braking (the least speed of `U` on the current heading: the
+/// command a cooperative protocol keeps open), the faces of each collision box around
+/// `target`, and a `grid`-point lattice over `U`.
 pub(crate) fn for_each_box_candidate(
     u: &CommandBox,
     target: &Command,
@@ -30,6 +31,7 @@ pub(crate) fn for_each_box_candidate(
 ) {
     f(*target);
     f(*current);
+    f(Command::new(u.speed.lo, current.yaw, current.pitch));
     for j in results.iter().filter_map(|r| r.collision_box.as_ref()) {
         if outside(j, target) {
             continue;

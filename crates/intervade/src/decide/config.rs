@@ -55,6 +55,20 @@ pub enum Fallback {
     Brake,
 }
 
+/// What the primary does after the step, over the rest of the horizon (`docs/guarantee.md`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum Continuation {
+    /// Holds the command over the whole horizon (the report's reading).
+    Hold,
+    /// Brakes after the step: heading held, speed down by `accel_max·dt` a step to
+    /// `speed_min`. A proof then keeps braking open for the next step; with cooperative
+    /// neighbours that brake too (`Cooperative::brakes_after`), a horizon of
+    /// `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
+    Brake,
+}
+
 /// Settings of a decision.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -64,6 +78,8 @@ pub struct Config {
     pub dt: Real,
     /// Look-ahead `H >= dt` (s) over which a command must be proved free.
     pub horizon: Real,
+    /// What the primary does over `[dt, H]`.
+    pub continuation: Continuation,
     /// Extra distance (m) added to the sum of radii.
     pub margin: Real,
     /// Collision-set method.
@@ -87,6 +103,7 @@ impl Default for Config {
         Self {
             dt: 0.125,
             horizon: 0.125,
+            continuation: Continuation::Hold,
             margin: 0.0,
             method: Method::Bisect { steps: [10, 10, 10] },
             strategy: Strategy::GoalDirected,

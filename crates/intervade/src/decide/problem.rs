@@ -1,14 +1,27 @@
 //! One decision's problem: the primary, its prepared secondaries, and the tests on them.
 
-use super::Config;
+use super::{Config, Continuation};
 use crate::inclusion::{clearance_motion_secondary, test_motion_secondary, PrimaryMotion, TimeBisection};
 use crate::interval::{IBox3, Inclusion, Interval};
-use crate::model::{direction_enclosure, Agent, Command, CommandBox, Vec3};
+use crate::model::{direction_enclosure, Agent, BrakingPath, Command, CommandBox, Vec3};
 use crate::real::Real;
 use crate::secondary::Prepared;
 
 /// Slices used to bound the clearance of one candidate command.
 const CLEARANCE_SLICES: usize = 4;
+
+/// The primary's motion for the commands of `b` under `config` (continuation included): what
+/// the tests of a decision check.
+pub fn primary_motion(agent: &Agent, b: &CommandBox, config: &Config) -> PrimaryMotion {
+    let direction = direction_enclosure(b.yaw, b.pitch);
+    let then = (config.continuation == Continuation::Brake).then(|| braking_path(agent, b, direction, config.dt));
+    PrimaryMotion { position: agent.state.position, velocity: direction.mul_interval(b.speed), then }
+}
+
+fn braking_path(agent: &Agent, b: &CommandBox, direction: IBox3, hold: Real) -> BrakingPath {
+    let (start, l) = (IBox3::point(agent.state.position), &agent.limits);
+    BrakingPath { start, direction, speed: b.speed, hold, accel: l.accel_max, speed_min: l.speed_min }
+}
 
 /// The primary against its prepared secondaries, counting the tests it runs.
 pub(crate) struct Problem<'a, 's> {
@@ -17,6 +30,8 @@ pub(crate) struct Problem<'a, 's> {
     margin: Real,
     horizon: Real,
     time: TimeBisection,
+    /// The agent and its step, when it brakes after the step (`Continuation::Brake`).
+    braking: Option<(Agent, Real)>,
     pub(crate) secondaries: &'a [Option<Prepared<'s>>],
     pub(crate) tests: usize,
     /// Direction enclosure of the last (yaw, pitch) pair: bisection along speed reuses it.
@@ -31,6 +46,7 @@ impl<'a, 's> Problem<'a, 's> {
             margin: config.margin,
             horizon: config.horizon,
             time: config.time,
+            braking: (config.continuation == Continuation::Brake).then_some((*agent, config.dt)),
             secondaries,
             tests: 0,
             direction: None,
@@ -51,7 +67,12 @@ impl<'a, 's> Problem<'a, 's> {
                 d
             }
         };
-        PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed) }
+        PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then: self.then(b, direction) }
+    }
+
+    /// The braking path of box `b` (heading `direction`), under `Continuation::Brake`.
+    fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
+        self.braking.map(|(agent, hold)| braking_path(&agent, b, direction, hold))
     }
 
     /// The inclusion test of box `b` against secondary `j`.
@@ -109,7 +130,10 @@ impl<'a, 's> Problem<'a, 's> {
     /// Lower bound of the smallest clearance of command `c` over all secondaries (m); stops
     /// early, returning a value `<= floor`, once it is known not to exceed `floor`.
     pub(crate) fn clearance(&self, c: &Command, floor: Real) -> Real {
-        let motion = PrimaryMotion { position: self.position, velocity: CommandBox::point(*c).velocity_enclosure() };
+        let b = CommandBox::point(*c);
+        let direction = direction_enclosure(b.yaw, b.pitch);
+        let then = self.then(&b, direction);
+        let motion = PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then };
         let mut least = Real::INFINITY;
         for s in self.secondaries.iter().flatten() {
             least = least.min(clearance_motion_secondary(&motion, s, self.reach(s), self.horizon, CLEARANCE_SLICES));

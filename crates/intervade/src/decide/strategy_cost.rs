@@ -8,6 +8,11 @@ use crate::real::{per_precision, Real};
 /// yet not lost in the rounding of `-speed` (ulp 2.2e-16 at 1 m/s in `f64`, 1.2e-7 in `f32`).
 const TIE_BREAK: Real = per_precision(1e-9, 1e-5);
 
+/// Weight of the heading in [`Strategy::GoalDirected`], relative to the preferred speed: at
+/// low speed every heading gives nearly the same velocity, and a vehicle that cannot turn on
+/// the spot would otherwise have no reason to turn toward where it wants to go.
+const HEADING: Real = 0.01;
+
 /// What the built-in costs compare against.
 pub(crate) struct CostContext {
     pub(crate) preferred: Vec3,
@@ -27,7 +32,12 @@ pub(crate) fn builtin_cost(
         d.dot(d)
     };
     match strategy {
-        Strategy::GoalDirected => to(ctx.preferred),
+        Strategy::GoalDirected => {
+            // |p|²·|d(c) − p/|p||² = |(|p|·d(c)) − p|²: the heading's miss at the preferred speed.
+            let p = ctx.preferred;
+            let d = Vec3::direction(c.yaw, c.pitch) * crate::real::sqrt(p.dot(p));
+            to(p) + HEADING * (d - p).dot(d - p)
+        }
         // Speed first; the goal distance only breaks near-ties.
         Strategy::Fastest => -c.speed + TIE_BREAK * to(ctx.preferred),
         Strategy::LeastChange => to(ctx.current),

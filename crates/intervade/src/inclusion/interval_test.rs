@@ -9,9 +9,13 @@
 //! - projection: for a direction `n`, `n·X(t) >= n·p − max n·base + min(t0·m_v, t1·m_v − Δt·M_w)`
 //!   (linear in `t`, so the minimum is at an end), `m_v = min n·v`, `M_w = max n·w`; if that
 //!   bound exceeds `R·|n|` then `|X| >= R` on the whole slice.
+//!
+//! With a braking continuation (`PrimaryMotion::then`), slices past the step take the
+//! primary's positions as an affine form too, `X(t) = (P − S) + (t − t0)·(V − W)`, and the
+//! same two bounds.
 
 use crate::interval::{down, up, IBox3, Inclusion, Interval};
-use crate::model::Vec3;
+use crate::model::{BrakingPath, Vec3};
 use crate::real::Real;
 use crate::secondary::{Affine, Prepared};
 
@@ -39,6 +43,17 @@ pub struct PrimaryMotion {
     pub position: Vec3,
     /// Enclosure of `v(c)` over the command box.
     pub velocity: IBox3,
+    /// After its step the primary follows this path (`Continuation::Brake`); `None`: it
+    /// holds `v(c)` over the whole horizon.
+    pub then: Option<BrakingPath>,
+}
+
+/// The primary's and the secondary's positions over one slice.
+enum Pair {
+    /// The primary holds its command: `p + t·v`, against the secondary's affine form.
+    Held(Affine),
+    /// Both as affine forms (primary first).
+    Both(Affine, Affine),
 }
 
 /// Outcome of one slice.
@@ -110,15 +125,20 @@ pub fn clearance_motion_secondary(
     best - reach
 }
 
-fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real, node: usize) -> (IBox3, Affine) {
+fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real, node: usize) -> (IBox3, Pair) {
     let a = s.enclose_slice(node, t0, t1);
+    if let Some(path) = p.then.as_ref().filter(|path| t1 > path.hold) {
+        let q = path.enclose(t0, t1);
+        let tau = Interval::new_unchecked(0.0, up(t1 - t0));
+        return ((q.base - a.base) + (q.rate - a.rate).mul_interval(tau), Pair::Both(q, a));
+    }
     let tau = up(t1 - t0);
     let x = IBox3::new(
         relative_interval(p.position.x, p.velocity.x, a.base.x, a.rate.x, t0, t1, tau),
         relative_interval(p.position.y, p.velocity.y, a.base.y, a.rate.y, t0, t1, tau),
         relative_interval(p.position.z, p.velocity.z, a.base.z, a.rate.z, t0, t1, tau),
     );
-    (x, a)
+    (x, Pair::Held(a))
 }
 
 /// `{p + t·v − b − τ·w : t ∈ [t0, t1], τ ∈ [0, tau], v, b, w in their intervals}` on one axis.
@@ -171,7 +191,16 @@ fn slice(
 }
 
 /// Lower bound of `n · X(t)` over the slice (see the module comment).
-fn projection_lower(p: &PrimaryMotion, a: &Affine, n: Vec3, t0: Real, t1: Real) -> Real {
+fn projection_lower(p: &PrimaryMotion, pair: &Pair, n: Vec3, t0: Real, t1: Real) -> Real {
+    let a = match pair {
+        Pair::Held(a) => a,
+        // n·X >= min n·P − max n·S + min(0, τ·(min n·V − max n·W)): linear in τ.
+        Pair::Both(q, a) => {
+            let base = down(q.base.support_min(n) - a.base.support_max(n));
+            let slope = down(q.rate.support_min(n) - a.rate.support_max(n));
+            return down(base + down(slope * up(t1 - t0)).min(0.0));
+        }
+    };
     let np = IBox3::point(p.position).support_min(n);
     let base = down(np - a.base.support_max(n));
     let m_v = Interval::point(p.velocity.support_min(n));

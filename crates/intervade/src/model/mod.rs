@@ -1,5 +1,6 @@
 //! The model: agents, limits, commands, command boxes and sectors (DESIGN §2).
 
+mod braking;
 mod closest_approach;
 mod command;
 mod command_box;
@@ -8,6 +9,7 @@ mod sector;
 mod state;
 mod vec3;
 
+pub use braking::BrakingPath;
 pub use closest_approach::min_distance_linear;
 pub use command::Command;
 pub(crate) use command_box::validate_interval;

@@ -2,15 +2,15 @@
 //!
 //! Protocol (DESIGN §4, `docs/guarantee.md`): within a step, agents decide in rounds of
 //! local priority; a neighbour that has already decided this step shares its command and
-//! is predictable over `[0, dt]`, then random from the state that command leads to. A
-//! neighbour that has not decided yet is treated as random. Both cases are sound: the
-//! protocol only sharpens what a later decider knows.
+//! is predictable over `[0, dt]`, then random from the state that command leads to, or, with
+//! `brakes_after`, braking (the protocol's contingency under `Continuation::Brake`). A
+//! neighbour that has not decided yet is treated as random.
 
 use super::random::{step_count, Reach, Span};
 use super::RandomMover;
 use crate::error::Error;
 use crate::interval::Interval;
-use crate::model::{Command, CommandBox};
+use crate::model::{direction_enclosure, BrakingPath, Command, CommandBox};
 use crate::real::Real;
 
 /// A cooperative neighbour: a random mover that may have shared this step's command.
@@ -21,6 +21,11 @@ pub struct Cooperative {
     pub mover: RandomMover,
     /// The command it chose for this step, if it has decided already.
     pub shared: Option<Command>,
+    /// After the shared command's step it brakes (heading held, speed down by
+    /// `accel_max·dt` a step to `speed_min`): the protocol's contingency, when every agent
+    /// decides with `Continuation::Brake`. Otherwise, and without a shared command, it is
+    /// random within its limits.
+    pub brakes_after: bool,
 }
 
 impl Cooperative {
@@ -33,7 +38,22 @@ impl Cooperative {
         Ok(())
     }
 
-    /// Reachable sets up to `horizon`, into `out`.
+    /// Its path when it has shared a command and brakes after it.
+    pub fn braking_path(&self) -> Option<BrakingPath> {
+        let c = self.shared.filter(|_| self.brakes_after)?;
+        let b = CommandBox::point(c);
+        let l = &self.mover.limits;
+        Some(BrakingPath {
+            start: self.mover.state.position,
+            direction: direction_enclosure(b.yaw, b.pitch),
+            speed: b.speed,
+            hold: self.mover.dt,
+            accel: l.accel_max,
+            speed_min: l.speed_min,
+        })
+    }
+
+    /// Reachable sets up to `horizon`, into `out` (random after the shared step).
     pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let Some(c) = self.shared else { return self.mover.reach_into(horizon, out) };
         let steps = step_count(horizon, self.mover.dt)?;

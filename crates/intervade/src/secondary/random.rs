@@ -12,7 +12,7 @@ use crate::model::{validate_interval, Limits, Vec3};
 use crate::real::{floor, fma, Real, FRAC_PI_2};
 
 /// Most steps of growth kept for one horizon (horizon `<= MAX_STEPS · dt`).
-pub const MAX_STEPS: usize = 8;
+pub const MAX_STEPS: usize = 24;
 
 /// A sensed state: every quantity may be an interval (bounded sensing error).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -114,7 +114,7 @@ pub(crate) fn step_count(horizon: Real, dt: Real) -> Result<usize, Error> {
         steps += 1;
     }
     if steps > MAX_STEPS {
-        return Err(Error::new("horizon", "spans more than MAX_STEPS (8) steps of the secondary's dt"));
+        return Err(Error::new("horizon", "spans more than MAX_STEPS (24) steps of the secondary's dt"));
     }
     Ok(steps.max(1))
 }

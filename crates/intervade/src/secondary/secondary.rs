@@ -3,7 +3,7 @@
 use super::{Affine, ConstantVelocity, Cooperative, Obstacle, RandomMover, Reach, SensedState, Waypoints};
 use crate::error::{non_negative, Error};
 use crate::interval::{IBox3, Interval};
-use crate::model::{AgentState, Limits, Vec3};
+use crate::model::{AgentState, BrakingPath, Limits, Vec3};
 use crate::real::Real;
 
 /// How a secondary may move (DESIGN §4).
@@ -54,6 +54,7 @@ enum PreparedMotion<'a> {
     ConstantVelocity(ConstantVelocity),
     Waypoints(Waypoints<'a>),
     Reach(Reach),
+    Braking(BrakingPath),
 }
 
 impl<'a> Secondary<'a> {
@@ -132,7 +133,8 @@ impl<'a> Secondary<'a> {
             Motion::Static(o) => PreparedMotion::Fixed(o.enclose()),
             Motion::ConstantVelocity(cv) => PreparedMotion::ConstantVelocity(cv),
             Motion::Waypoints(w) => PreparedMotion::Waypoints(w),
-            Motion::Random(_) | Motion::Cooperative(_) => PreparedMotion::Reach(Reach::EMPTY),
+            Motion::Cooperative(c) => c.braking_path().map_or(PreparedMotion::Reach(Reach::EMPTY), PreparedMotion::Braking),
+            Motion::Random(_) => PreparedMotion::Reach(Reach::EMPTY),
         };
         let p = slot.insert(Prepared { motion, slices: None, radius: self.radius });
         if let PreparedMotion::Reach(reach) = &mut p.motion {
@@ -155,6 +157,7 @@ impl Prepared<'_> {
             PreparedMotion::ConstantVelocity(cv) => cv.enclose(t0),
             PreparedMotion::Waypoints(w) => w.enclose(t0, t1),
             PreparedMotion::Reach(r) => r.enclose(t0, t1),
+            PreparedMotion::Braking(b) => b.enclose(t0, t1),
         }
     }
 

@@ -166,7 +166,7 @@ impl Truth {
             }
             Truth::Path { points, tolerance } => Motion::Waypoints(Waypoints::new(points, *tolerance).unwrap()),
             Truth::Random { mover, shared: None } => Motion::Random(*mover),
-            Truth::Random { mover, shared } => Motion::Cooperative(Cooperative { mover: *mover, shared: *shared }),
+            Truth::Random { mover, shared } => Motion::Cooperative(Cooperative { mover: *mover, shared: *shared, brakes_after: false }),
         }
     }
 }

@@ -1,0 +1,103 @@
+//! A straight path that holds its speed for one step, then brakes: what `Continuation::Brake`
+//! assumes of the primary after the step, and of a braking cooperative neighbour
+//! (`docs/guarantee.md`, "Braking continuation").
+//!
+//! Commands are held a step, so braking is step-wise: over `[0, hold]` the speed is `s`, in
+//! the `k`-th step after it `max(s − k·a·dt, s_min)` (`dt = hold`). With `u = t − hold`,
+//! that speed lies between continuous braking from `s − a·dt` and from `s`:
+//! `σ(s − a·dt, u) <= s_k <= σ(s, u)`, `σ(v, u) = max(v − a·u, s_min)`, since `k·dt` lies in
+//! `[u, u + dt]`. Path lengths are enclosed by integrating both bounds.
+
+use crate::interval::{down, up, IBox3, Interval};
+use crate::real::Real;
+use crate::secondary::Affine;
+
+/// `start + direction · L(t)`, `L` the path length of the held-then-braking speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrakingPath {
+    /// Positions at `t = 0`.
+    pub start: IBox3,
+    /// Enclosure of the (unit) direction, held throughout.
+    pub direction: IBox3,
+    /// Speeds held over `[0, hold]`.
+    pub speed: Interval,
+    /// The step (s): how long the speed is held, and the length of each braking step.
+    pub hold: Real,
+    /// Deceleration (m/s², `>= 0`).
+    pub accel: Real,
+    /// Least speed (m/s): braking stops there.
+    pub speed_min: Real,
+}
+
+impl BrakingPath {
+    /// Positions over `[t0, t1]` (`0 <= t0 <= t1`).
+    pub fn enclose(&self, t0: Real, t1: Real) -> Affine {
+        let length = Interval::new_unchecked(self.length_lower(t0), self.length_upper(t0));
+        let speeds = Interval::new_unchecked(self.speed_lower(t1), self.speed_upper(t0));
+        Affine { base: self.start + self.direction.mul_interval(length), rate: self.direction.mul_interval(speeds) }
+    }
+
+    /// Speed of the slowest braking: continuous from one step of deceleration below `speed.lo`.
+    fn slowest(&self) -> Real {
+        down(self.speed.lo - up(self.accel * self.hold)).max(self.speed_min).min(self.speed.lo)
+    }
+
+    fn speed_lower(&self, t: Real) -> Real {
+        if t <= self.hold {
+            return self.speed.lo;
+        }
+        // σ decreases with u: round u up.
+        braked_speed(self.slowest(), up(t - self.hold), self.accel, self.speed_min).lo
+    }
+
+    fn speed_upper(&self, t: Real) -> Real {
+        if t <= self.hold {
+            return self.speed.hi;
+        }
+        braked_speed(self.speed.hi, down(t - self.hold).max(0.0), self.accel, self.speed_min).hi
+    }
+
+    fn length_lower(&self, t: Real) -> Real {
+        let held = Interval::point(self.speed.lo) * Interval::point(t.min(self.hold));
+        if t <= self.hold {
+            return held.lo;
+        }
+        // The braked length grows with u: round u down.
+        let u = down(t - self.hold).max(0.0);
+        (held + braked_length(self.slowest(), u, self.accel, self.speed_min)).lo.max(0.0)
+    }
+
+    fn length_upper(&self, t: Real) -> Real {
+        let held = Interval::point(self.speed.hi) * Interval::point(t.min(self.hold));
+        if t <= self.hold {
+            return held.hi;
+        }
+        (held + braked_length(self.speed.hi, up(t - self.hold), self.accel, self.speed_min)).hi
+    }
+}
+
+/// `σ(v, u) = max(v − a·u, s_min)`, enclosed.
+fn braked_speed(v: Real, u: Real, a: Real, s_min: Real) -> Interval {
+    let s = Interval::point(v) - Interval::point(a) * Interval::point(u);
+    Interval::new_unchecked(s.lo.max(s_min), s.hi.max(s_min))
+}
+
+/// `∫₀ᵘ σ(v, w) dw`, enclosed: `v·u − a·u²/2 + a·e²/2` with `e = max(u − u_stop, 0)` and
+/// `u_stop = (v − s_min)/a` (the second term gives back what the parabola loses after the
+/// stop). Exact in real arithmetic, so its interval evaluation encloses it.
+fn braked_length(v: Real, u: Real, a: Real, s_min: Real) -> Interval {
+    let (v, u) = (Interval::point(v), Interval::point(u));
+    if a <= 0.0 {
+        return v * u;
+    }
+    if v.hi <= s_min {
+        return Interval::point(s_min) * u;
+    }
+    let half_a = Interval::point(a).scale(0.5);
+    let stop = (v - Interval::point(s_min))
+        .checked_div(Interval::point(a))
+        .unwrap_or_else(|| unreachable!("a > 0 and finite operands"));
+    let e = u - stop;
+    let e = Interval::new_unchecked(e.lo.max(0.0), e.hi.max(0.0));
+    v * u - half_a * u.sqr() + half_a * e.sqr()
+}
