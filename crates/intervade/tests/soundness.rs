@@ -13,9 +13,9 @@ mod common;
 
 use common::problem::{Mix, Problem};
 use common::rng::Rng;
-use common::truth::{min_distance, p3, velocity};
+use common::truth::{min_distance, p3, primary_path};
 use common::{command_in, free_of_boxes, in_free_boxes, wide};
-use intervade::{decide, decide_with, Command, Config, Method, Workspace};
+use intervade::{decide, decide_with, Command, Config, Continuation, Method, Workspace};
 use proptest::prelude::*;
 use proptest::test_runner::{Config as RunnerConfig, RngAlgorithm, TestRng, TestRunner};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -37,7 +37,8 @@ fn check(seed: u64, method: Method, far: f64) -> Result<Checked, TestCaseError> 
     let mut rng = Rng::new(seed);
     let problem = Problem::random_at(&mut rng, Mix::All, far);
     let secondaries = problem.secondaries();
-    let config = Config { dt: problem.dt, horizon: problem.horizon, method, ..Config::default() };
+    let (dt, horizon, continuation) = (problem.dt, problem.horizon, problem.continuation);
+    let config = Config { dt, horizon, continuation, method, ..Config::default() };
     let u = problem.admissible();
     let preferred = command_in(&mut rng, &u);
     // The goal-directed decision (often the fast path) must be proved free if it says so.
@@ -78,12 +79,14 @@ fn check(seed: u64, method: Method, far: f64) -> Result<Checked, TestCaseError> 
         }
         let by_refinement = matches!(method, Method::Bisect { .. }) && !free_of_boxes(results, &c);
         // The checker's f64 view of the same numbers (exact conversions).
-        let v = velocity(&c);
         let (start, horizon) = (p3(problem.agent.state.position), wide(problem.horizon));
+        let l = &problem.agent.limits;
+        let brake = (problem.continuation == Continuation::Brake).then(|| (wide(l.accel_max), wide(l.speed_min)));
+        let path = primary_path(start, &c, wide(problem.dt), horizon, brake);
         for (truth, radius) in &problem.truths {
             for _ in 0..MOTIONS_PER_COMMAND {
                 let motion = truth.sample(&mut rng, horizon);
-                let dist = min_distance(start, v, &motion, horizon);
+                let dist = min_distance(&path, &motion);
                 let reach = wide(problem.agent.radius) + wide(*radius);
                 prop_assert!(
                     dist >= reach - 1e-9,

@@ -12,6 +12,6 @@ mod workspace;
 pub use crate::collision::PavingCounts;
 pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_STEPS_PER_DIM};
 pub use decide::{decide, decide_with};
-pub use problem::primary_motion;
 pub use decision::{Decision, SecondaryResult};
+pub use problem::primary_motion;
 pub use workspace::{Buffers, Workspace};

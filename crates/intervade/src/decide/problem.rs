@@ -67,7 +67,11 @@ impl<'a, 's> Problem<'a, 's> {
                 d
             }
         };
-        PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then: self.then(b, direction) }
+        PrimaryMotion {
+            position: self.position,
+            velocity: direction.mul_interval(b.speed),
+            then: self.then(b, direction),
+        }
     }
 
     /// The braking path of box `b` (heading `direction`), under `Continuation::Brake`.

@@ -133,7 +133,9 @@ impl<'a> Secondary<'a> {
             Motion::Static(o) => PreparedMotion::Fixed(o.enclose()),
             Motion::ConstantVelocity(cv) => PreparedMotion::ConstantVelocity(cv),
             Motion::Waypoints(w) => PreparedMotion::Waypoints(w),
-            Motion::Cooperative(c) => c.braking_path().map_or(PreparedMotion::Reach(Reach::EMPTY), PreparedMotion::Braking),
+            Motion::Cooperative(c) => {
+                c.braking_path().map_or(PreparedMotion::Reach(Reach::EMPTY), PreparedMotion::Braking)
+            }
             Motion::Random(_) => PreparedMotion::Reach(Reach::EMPTY),
         };
         let p = slot.insert(Prepared { motion, slices: None, radius: self.radius });

@@ -7,7 +7,9 @@
 use super::rng::Rng;
 use super::{real, wide};
 use intervade::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
-use intervade::{Agent, AgentState, Command, CommandBox, IBox3, Interval, Limits, Motion, Real, Secondary, Vec3};
+use intervade::{
+    Agent, AgentState, Command, CommandBox, Continuation, IBox3, Interval, Limits, Motion, Real, Secondary, Vec3,
+};
 
 /// What kinds of secondary a problem may contain.
 #[derive(Clone, Copy)]
@@ -22,15 +24,28 @@ pub enum Mix {
 pub enum Truth {
     Sphere(Vec3),
     Aabb(Vec3, Vec3),
-    Linear { position: IBox3, velocity: IBox3 },
-    Path { points: Vec<Waypoint>, tolerance: Real },
-    Random { mover: RandomMover, shared: Option<Command> },
+    Linear {
+        position: IBox3,
+        velocity: IBox3,
+    },
+    Path {
+        points: Vec<Waypoint>,
+        tolerance: Real,
+    },
+    /// A random or cooperative mover; with `brakes_after`, it brakes after its shared step.
+    Random {
+        mover: RandomMover,
+        shared: Option<Command>,
+        brakes_after: bool,
+    },
 }
 
 pub struct Problem {
     pub agent: Agent,
     pub dt: Real,
     pub horizon: Real,
+    /// What the primary does after the step (drawn: hold or brake).
+    pub continuation: Continuation,
     pub truths: Vec<(Truth, Real)>,
 }
 
@@ -83,10 +98,16 @@ impl Problem {
         let state = state_within(rng, origin, &l);
         let agent = Agent::new(state, l, uniform(rng, 0.05, 0.6)).unwrap();
         let dt = uniform(rng, 0.05, 0.3);
-        let horizon = real(wide(dt) * (1 + rng.below(3)) as f64);
+        // Braking reaches further: up to 8 steps, to cover stops within the horizon.
+        let (continuation, steps) = if rng.below(3) == 0 {
+            (Continuation::Brake, 1 + rng.below(8))
+        } else {
+            (Continuation::Hold, 1 + rng.below(3))
+        };
+        let horizon = real(wide(dt) * steps as f64);
         let count = 1 + rng.below(4);
         let truths = (0..count).map(|_| random_truth(rng, mix, origin, dt, horizon)).collect();
-        Problem { agent, dt, horizon, truths }
+        Problem { agent, dt, horizon, continuation, truths }
     }
 
     pub fn secondaries(&self) -> Vec<Secondary<'_>> {
@@ -150,7 +171,7 @@ fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real) 
                 let mut within = |i: Interval| uniform(rng, wide(i.lo), wide(i.hi));
                 Command::new(within(u.speed), within(u.yaw), within(u.pitch))
             });
-            Truth::Random { mover, shared }
+            Truth::Random { mover, shared, brakes_after: shared.is_some() && rng.below(2) == 0 }
         }
     };
     (truth, radius)
@@ -165,8 +186,10 @@ impl Truth {
                 Motion::ConstantVelocity(ConstantVelocity { position: *position, velocity: *velocity })
             }
             Truth::Path { points, tolerance } => Motion::Waypoints(Waypoints::new(points, *tolerance).unwrap()),
-            Truth::Random { mover, shared: None } => Motion::Random(*mover),
-            Truth::Random { mover, shared } => Motion::Cooperative(Cooperative { mover: *mover, shared: *shared, brakes_after: false }),
+            Truth::Random { mover, shared: None, .. } => Motion::Random(*mover),
+            Truth::Random { mover, shared, brakes_after } => {
+                Motion::Cooperative(Cooperative { mover: *mover, shared: *shared, brakes_after: *brakes_after })
+            }
         }
     }
 }

@@ -138,7 +138,7 @@ impl Truth {
                     .collect();
                 Sampled::Path(segs)
             }
-            Truth::Random { mover, shared } => {
+            Truth::Random { mover, shared, brakes_after } => {
                 let l = &mover.limits;
                 let (speed_min, speed_max) = (wide(l.speed_min), wide(l.speed_max));
                 let (accel_max, yaw_rate_max) = (wide(l.accel_max), wide(l.yaw_rate_max));
@@ -161,6 +161,8 @@ impl Truth {
                 while (k as f64) * dt < horizon {
                     (speed, yaw, pitch) = match (k, shared) {
                         (0, Some(c)) => (wide(c.speed), wide(c.yaw), wide(c.pitch)),
+                        // The protocol's contingency: one step of deceleration a step.
+                        (_, Some(_)) if *brakes_after => ((speed - accel_max * dt).max(speed_min), yaw, pitch),
                         _ => (
                             (speed + rng.range(-1.0, 1.0) * accel_max * dt).clamp(speed_min, speed_max),
                             yaw + rng.range(-1.0, 1.0) * yaw_rate_max * dt,
@@ -187,29 +189,58 @@ fn min_distance_linear(dp: P3, dv: P3, duration: f64) -> f64 {
     (dp + dv * t).norm()
 }
 
-/// Smallest distance over `[0, horizon]` between the primary (from `p`, velocity `v`) and
-/// the sampled secondary (its surface for a box, its centre otherwise).
-pub fn min_distance(p: P3, v: P3, s: &Sampled, horizon: f64) -> f64 {
-    match s {
-        Sampled::Path(segs) => segs
-            .iter()
-            .map(|g| min_distance_linear(p + v * g.t0 - g.p0, v - g.v, g.t1 - g.t0))
-            .fold(f64::INFINITY, f64::min),
-        Sampled::Aabb(min, max) => {
-            // Distance to a box is convex along a line: ternary search is exact to float precision.
-            let d = |t: f64| distance_point_aabb(p + v * t, *min, *max);
-            let (mut a, mut b) = (0.0, horizon);
-            for _ in 0..100 {
-                let (m1, m2) = (a + (b - a) / 3.0, b - (b - a) / 3.0);
-                if d(m1) <= d(m2) {
-                    b = m2;
-                } else {
-                    a = m1;
+/// The primary's true path under command `c` from `p`: held over the horizon, or, braking
+/// (`brake = Some((accel, speed_min))`), held one step `dt` and then slower by `accel·dt` a
+/// step down to `speed_min`, heading held (commands are held a step).
+pub fn primary_path(p: P3, c: &Command, dt: f64, horizon: f64, brake: Option<(f64, f64)>) -> Vec<Segment> {
+    let v = velocity(c);
+    let Some((accel, speed_min)) = brake else { return vec![Segment { t0: 0.0, t1: horizon, p0: p, v }] };
+    let (d, mut speed) = (velocity_of(1.0, wide(c.yaw), wide(c.pitch)), wide(c.speed));
+    let (mut segs, mut at, mut k) = (Vec::new(), p, 0);
+    while (k as f64) * dt < horizon {
+        if k > 0 {
+            speed = (speed - accel * dt).max(speed_min);
+        }
+        let (t0, t1) = (k as f64 * dt, ((k + 1) as f64 * dt).min(horizon));
+        segs.push(Segment { t0, t1, p0: at, v: d * speed });
+        at = at + d * (speed * (t1 - t0));
+        k += 1;
+    }
+    segs
+}
+
+/// Smallest distance over the primary's path between it and the sampled secondary (its
+/// surface for a box, its centre otherwise): exact, piece by piece where both are linear.
+pub fn min_distance(primary: &[Segment], s: &Sampled) -> f64 {
+    let mut least = f64::INFINITY;
+    for a in primary {
+        match s {
+            Sampled::Path(segs) => {
+                for g in segs {
+                    let (t0, t1) = (a.t0.max(g.t0), a.t1.min(g.t1));
+                    if t0 <= t1 {
+                        let (pa, pg) = (a.p0 + a.v * (t0 - a.t0), g.p0 + g.v * (t0 - g.t0));
+                        least = least.min(min_distance_linear(pa - pg, a.v - g.v, t1 - t0));
+                    }
                 }
             }
-            d(a).min(d(0.0)).min(d(horizon))
+            Sampled::Aabb(min, max) => {
+                // Distance to a box is convex along a line: ternary search is exact to float precision.
+                let d = |t: f64| distance_point_aabb(a.p0 + a.v * (t - a.t0), *min, *max);
+                let (mut lo, mut hi) = (a.t0, a.t1);
+                for _ in 0..100 {
+                    let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+                    if d(m1) <= d(m2) {
+                        hi = m2;
+                    } else {
+                        lo = m1;
+                    }
+                }
+                least = least.min(d(lo).min(d(a.t0)).min(d(a.t1)));
+            }
         }
     }
+    least
 }
 
 fn distance_point_aabb(q: P3, min: P3, max: P3) -> f64 {
