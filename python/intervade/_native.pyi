@@ -307,9 +307,14 @@ class Secondary:
         dt: float,
         radius: float,
         shared: Optional[Command] = None,
+        *,
+        brakes_after: bool = False,
     ) -> "Secondary":
         """A cooperative neighbour: a random mover that may have shared the command it chose
-        for this step (`shared`); it is then predictable over the first step.
+        for this step (`shared`); it is then predictable over the first step, and random
+        after it, or with `brakes_after=True` braking after it (heading held, speed down by
+        accel_max·dt a step to speed_min: the protocol's contingency when every agent decides
+        with `continuation="brake"`; no effect without `shared`).
         """
     @property
     def kind(self) -> str:
@@ -319,6 +324,9 @@ class Secondary:
     @property
     def radius(self) -> float:
         """Radius (m), added to the primary's."""
+    @property
+    def brakes_after(self) -> Optional[bool]:
+        """A cooperative neighbour's `brakes_after`; None for every other type."""
     def bounds(self, horizon: float) -> Tuple[Interval, Interval, Interval]:
         """A box (3 intervals) holding every position over [0, horizon]: the secondary's
         space-time bound (radius not included).
@@ -329,8 +337,11 @@ class Config:
     parameters (`steps` per dimension for seed and bisect; `eps` and `max_boxes` for paving),
     `strategy` ("goal_directed", "fastest", "least_change", "most_clearance"), `fallback`
     ("max_clearance", "brake") when nothing is proved free, step `dt` (s), look-ahead
-    `horizon` >= dt (s; None: dt), `margin` (m) added to the radii, `time_slices` per
-    inclusion test, candidate `grid` per dimension.
+    `horizon` >= dt (s; None: dt), `continuation` over [dt, horizon] ("hold" the command or
+    "brake": heading held, speed down by accel_max·dt a step to speed_min), `margin` (m)
+    added to the radii, `time_slices` per inclusion test, candidate `grid` per dimension,
+    `refine` (bisect: test a candidate inside collision boxes on its own against those
+    secondaries; False: the free set is U minus the boxes, fewer tests).
     """
 
     def __init__(
@@ -344,9 +355,11 @@ class Config:
         fallback: str = "max_clearance",
         dt: float = 0.125,
         horizon: Optional[float] = None,
+        continuation: str = "hold",
         margin: float = 0.0,
         time_slices: int = 4,
         grid: int = 5,
+        refine: bool = True,
     ) -> None: ...
     @property
     def method(self) -> str:
@@ -373,6 +386,9 @@ class Config:
     def horizon(self) -> float:
         """Look-ahead (s)."""
     @property
+    def continuation(self) -> str:
+        """What the primary does over [dt, horizon]: "hold" or "brake"."""
+    @property
     def margin(self) -> float:
         """Extra distance added to the sum of radii (m)."""
     @property
@@ -381,6 +397,9 @@ class Config:
     @property
     def grid(self) -> int:
         """Candidates per dimension of the grid over U (seed, bisect)."""
+    @property
+    def refine(self) -> bool:
+        """Bisect: whether candidates inside collision boxes are tested on their own."""
     def to_dict(self) -> Dict[str, Any]:
         """The settings as keyword arguments of `Config`."""
     def replace(self, **changes: Any) -> "Config":

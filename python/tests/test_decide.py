@@ -131,3 +131,45 @@ def test_all_secondary_types_in_one_decision() -> None:
     for method in ("seed", "bisect", "paving"):
         d = iv.decide(robot, iv.Command(2.0, 0.0), around, iv.Config(method=method, horizon=0.5))
         assert len(d.results) == 6
+
+
+def test_continuation_refine_and_brakes_after_defaults() -> None:
+    c = iv.Config()
+    assert c.continuation == "hold" and c.refine is True
+    assert c.to_dict()["continuation"] == "hold" and c.to_dict()["refine"] is True
+    state = iv.AgentState((2, 0, 0), 1.0, math.pi)
+    assert iv.Secondary.cooperative(state, LIM, 0.125, 0.5).brakes_after is False
+    assert iv.Secondary.cooperative(state, LIM, 0.125, 0.5, iv.Command(1.0, math.pi)).brakes_after is False
+    assert iv.Secondary.random(state, LIM, 0.125, 0.5).brakes_after is None
+    assert iv.Secondary.sphere((2, 0, 0), 0.5).brakes_after is None
+
+
+def test_continuation_refine_and_brakes_after_round_trip() -> None:
+    c = iv.Config(continuation="brake", refine=False, horizon=0.5)
+    assert c.continuation == "brake" and c.refine is False
+    d = c.to_dict()
+    assert d["continuation"] == "brake" and d["refine"] is False
+    assert iv.Config(**d) == c
+    assert c != iv.Config(horizon=0.5)
+    assert c.replace(continuation="hold", refine=True) == iv.Config(horizon=0.5)
+    assert "continuation='brake'" in repr(c) and "refine=False" in repr(c)
+    state = iv.AgentState((2, 0, 0), 1.0, math.pi)
+    peer = iv.Secondary.cooperative(state, LIM, 0.125, 0.5, iv.Command(1.0, math.pi), brakes_after=True)
+    assert peer.kind == "cooperative" and peer.brakes_after is True
+    assert "brakes_after: true" in repr(peer)
+
+
+def test_refinement_only_adds_tests_and_every_continuation_decides() -> None:
+    around, config, preferred = readme_case()
+    peer = iv.Secondary.cooperative(
+        iv.AgentState((0.0, -1.5, 0.0), 1.0, math.pi / 2), LIM, 0.125, 0.5, iv.Command(1.0, math.pi / 2),
+        brakes_after=True,
+    )
+    for continuation in ("hold", "brake"):
+        for secondaries in (around, [*around, peer]):
+            refined = iv.decide(ROBOT, preferred, secondaries, config.replace(continuation=continuation))
+            plain = iv.decide(ROBOT, preferred, secondaries, config.replace(continuation=continuation, refine=False))
+            for d in (refined, plain):
+                assert d.proved_free != (d.fallback is not None), "never silently unproved"
+                assert len(d.results) == len(secondaries)
+            assert 0 < plain.tests <= refined.tests

@@ -47,7 +47,7 @@
 /**
  * Bytes per secondary of capacity.
  */
-#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 2048
+#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 3584
 
 /**
  * Bytes per paving box of capacity (a free box and a queue slot).
@@ -263,6 +263,34 @@ typedef uint32_t intervade_strategy;
 #endif // __cplusplus
 
 /**
+ * What the primary does after the step, over the rest of the horizon `[dt, horizon]`.
+ */
+enum intervade_continuation
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Holds the command over the whole horizon (the report's reading; default).
+   */
+  INTERVADE_CONTINUATION_HOLD = 0,
+  /**
+   * Brakes after the step: heading held, speed down by `accel_max·dt` a step to
+   * `speed_min`. A proof then keeps braking open for the next step; with cooperative
+   * neighbours that brake too (`intervade_cooperative.brakes_after`), a horizon of
+   * `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
+   */
+  INTERVADE_CONTINUATION_BRAKE = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_continuation intervade_continuation;
+#else
+typedef uint32_t intervade_continuation;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * Opaque handle to an initialised workspace (it is the caller's memory).
  * One decision at a time per workspace: do not share one between threads without a lock.
  */
@@ -474,6 +502,17 @@ typedef struct intervade_config {
    * Seed and bisect: candidates per dimension of the grid over the admissible box, 1..=16.
    */
   size_t grid;
+  /**
+   * An `intervade_continuation` value: what the primary does over `[dt, horizon]`.
+   */
+  uint32_t continuation;
+  /**
+   * Bisect: test a candidate that lies inside collision boxes on its own against those
+   * secondaries (the boxes are hulls, so it may still be free; default true). Costs at most
+   * one test per candidate and secondary; false: the free set is the admissible box minus
+   * the boxes, and the work bound is that of `docs/embedded.md` without the refinement term.
+   */
+  bool refine;
 } intervade_config;
 
 /**
@@ -610,7 +649,7 @@ typedef struct intervade_random_mover {
 /**
  * A cooperative neighbour (runs intervade too): random, unless it already decided this
  * step and shared its command (`has_shared != 0`): then it holds `shared` over its first
- * step and is random from there.
+ * step and is random from there, or brakes from there if `brakes_after != 0`.
  */
 typedef struct intervade_cooperative {
   /**
@@ -621,6 +660,13 @@ typedef struct intervade_cooperative {
    * Non-zero if `shared` is set.
    */
   uint32_t has_shared;
+  /**
+   * Non-zero: after the shared command's step it brakes (heading held, speed down by
+   * `accel_max·dt` a step to `speed_min`), the protocol's contingency when every agent
+   * decides with `INTERVADE_CONTINUATION_BRAKE`; zero (default): random within its
+   * limits. No effect without `shared`.
+   */
+  uint32_t brakes_after;
   /**
    * The command it chose for this step.
    */
@@ -835,9 +881,10 @@ intervade_status intervade_command_velocity(const struct intervade_command *comm
                                             struct intervade_error *error);
 
 /**
- * Writes the core's default settings into `*out`: dt = horizon = 0.125 s, margin 0, bisect
- * with 10 steps per dimension, goal-directed, max-clearance fallback, 4 time slices, grid 5
- * (paving fields: eps 0.05, 256 boxes, used only if `method` is changed to paving).
+ * Writes the core's default settings into `*out`: dt = horizon = 0.125 s, continuation hold,
+ * margin 0, bisect with 10 steps per dimension, goal-directed, max-clearance fallback, 4 time
+ * slices, grid 5, refine true (paving fields: eps 0.05, 256 boxes, used only if `method` is
+ * changed to paving).
  */
 intervade_status intervade_config_default(struct intervade_config *out,
                                           struct intervade_error *error);
@@ -895,9 +942,10 @@ intervade_status intervade_test_sector_sector(const struct intervade_sector *pri
 
 /**
  * The sound interval test (DESIGN §3) of the commands `box` of `agent` against one
- * secondary over `[0, config.horizon]`, with `config.margin` and `config.max_slices`:
- * `INTERVADE_INCLUSION_FREE` is a proof that no command of the box comes closer than the
- * sum of radii plus margin. A degenerate box tests one command. No broad phase: the test
+ * secondary over `[0, config.horizon]`, with `config.margin`, `config.max_slices` and
+ * `config.continuation` (the agent holds the command, or brakes after `config.dt`, as in
+ * `intervade_decide`): `INTERVADE_INCLUSION_FREE` is a proof that no command of the box
+ * comes closer than the sum of radii plus margin. A degenerate box tests one command. No broad phase: the test
  * always runs. Uses no workspace.
  */
 intervade_status intervade_test_box_secondary(const struct intervade_agent *agent,

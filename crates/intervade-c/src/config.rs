@@ -3,7 +3,7 @@
 use crate::error::{intervade_error, Failure};
 use crate::status::intervade_status;
 use intervade_core::inclusion::TimeBisection;
-use intervade_core::{Config, Fallback, Method, Strategy};
+use intervade_core::{Config, Continuation, Fallback, Method, Strategy};
 
 /// How the collision sets are computed (DESIGN §5).
 #[repr(u32)]
@@ -42,6 +42,19 @@ pub enum intervade_fallback {
     INTERVADE_FALLBACK_BRAKE = 1,
 }
 
+/// What the primary does after the step, over the rest of the horizon `[dt, horizon]`.
+#[repr(u32)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum intervade_continuation {
+    /// Holds the command over the whole horizon (the report's reading; default).
+    INTERVADE_CONTINUATION_HOLD = 0,
+    /// Brakes after the step: heading held, speed down by `accel_max·dt` a step to
+    /// `speed_min`. A proof then keeps braking open for the next step; with cooperative
+    /// neighbours that brake too (`intervade_cooperative.brakes_after`), a horizon of
+    /// `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
+    INTERVADE_CONTINUATION_BRAKE = 1,
+}
+
 /// Settings of a decision. Start from `intervade_config_default`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -68,6 +81,13 @@ pub struct intervade_config {
     pub max_slices: usize,
     /// Seed and bisect: candidates per dimension of the grid over the admissible box, 1..=16.
     pub grid: usize,
+    /// An `intervade_continuation` value: what the primary does over `[dt, horizon]`.
+    pub continuation: u32,
+    /// Bisect: test a candidate that lies inside collision boxes on its own against those
+    /// secondaries (the boxes are hulls, so it may still be free; default true). Costs at most
+    /// one test per candidate and secondary; false: the free set is the admissible box minus
+    /// the boxes, and the work bound is that of `docs/embedded.md` without the refinement term.
+    pub refine: bool,
 }
 
 impl intervade_config {
@@ -91,16 +111,22 @@ impl intervade_config {
             1 => Fallback::Brake,
             _ => return Err(Failure::invalid("config.fallback", "is not an intervade_fallback value")),
         };
+        let continuation = match self.continuation {
+            0 => Continuation::Hold,
+            1 => Continuation::Brake,
+            _ => return Err(Failure::invalid("config.continuation", "is not an intervade_continuation value")),
+        };
         let config = Config {
             dt: self.dt,
             horizon: self.horizon,
+            continuation,
             margin: self.margin,
             method,
             strategy,
             fallback,
             time: TimeBisection { max_slices: self.max_slices },
             grid: self.grid,
-            refine: true,
+            refine: self.refine,
         };
         // The core's field names already start with `config.`.
         config.validate().map_err(|e| Failure::core("", e))?;
@@ -132,6 +158,8 @@ impl intervade_config {
             fallback: fallback_code(c.fallback) as u32,
             max_slices: c.time.max_slices,
             grid: c.grid,
+            continuation: continuation_code(c.continuation) as u32,
+            refine: c.refine,
         }
     }
 }
@@ -144,13 +172,49 @@ pub(crate) fn fallback_code(f: Fallback) -> intervade_fallback {
     }
 }
 
-/// Writes the core's default settings into `*out`: dt = horizon = 0.125 s, margin 0, bisect
-/// with 10 steps per dimension, goal-directed, max-clearance fallback, 4 time slices, grid 5
-/// (paving fields: eps 0.05, 256 boxes, used only if `method` is changed to paving).
+/// The C value of a continuation.
+pub(crate) fn continuation_code(c: Continuation) -> intervade_continuation {
+    match c {
+        Continuation::Hold => intervade_continuation::INTERVADE_CONTINUATION_HOLD,
+        Continuation::Brake => intervade_continuation::INTERVADE_CONTINUATION_BRAKE,
+    }
+}
+
+/// Writes the core's default settings into `*out`: dt = horizon = 0.125 s, continuation hold,
+/// margin 0, bisect with 10 steps per dimension, goal-directed, max-clearance fallback, 4 time
+/// slices, grid 5, refine true (paving fields: eps 0.05, 256 boxes, used only if `method` is
+/// changed to paving).
 #[no_mangle]
 pub extern "C" fn intervade_config_default(
     out: *mut intervade_config,
     error: *mut intervade_error,
 ) -> intervade_status {
     crate::guard::guard(error, || crate::ptr::write(out, "out", intervade_config::from_core(&Config::default())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn continuation_and_refine_map_both_ways() {
+        let c = intervade_config::from_core(&Config::default());
+        assert_eq!(c.continuation, intervade_continuation::INTERVADE_CONTINUATION_HOLD as u32);
+        assert!(c.refine);
+        for continuation in [Continuation::Hold, Continuation::Brake] {
+            for refine in [false, true] {
+                let core = Config { continuation, refine, horizon: 0.5, ..Config::default() };
+                assert_eq!(intervade_config::from_core(&core).to_core(), Ok(core));
+            }
+        }
+        let brake = intervade_config { continuation: 1, ..c };
+        assert_eq!(brake.to_core().map(|k| k.continuation), Ok(Continuation::Brake));
+    }
+
+    #[test]
+    fn an_unknown_continuation_names_the_field() {
+        let c = intervade_config { continuation: 2, ..intervade_config::from_core(&Config::default()) };
+        let e = c.to_core().unwrap_err();
+        assert_eq!((e.status, e.field), (intervade_status::INTERVADE_STATUS_INVALID_ARGUMENT, "config.continuation"));
+    }
 }

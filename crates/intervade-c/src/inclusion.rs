@@ -7,7 +7,8 @@ use crate::model::{intervade_agent, intervade_command_box, intervade_sector};
 use crate::secondary::intervade_secondary;
 use crate::status::intervade_status;
 use core::ffi::c_char;
-use intervade_core::inclusion::{test_motion_secondary, test_sector_sector, PrimaryMotion};
+use intervade_core::decide::primary_motion;
+use intervade_core::inclusion::{test_motion_secondary, test_sector_sector};
 use intervade_core::{Agent, CommandBox, Inclusion};
 
 /// Three-valued result of an inclusion test (DESIGN §3), numbered as the report writes it.
@@ -64,9 +65,10 @@ pub extern "C" fn intervade_test_sector_sector(
 }
 
 /// The sound interval test (DESIGN §3) of the commands `box` of `agent` against one
-/// secondary over `[0, config.horizon]`, with `config.margin` and `config.max_slices`:
-/// `INTERVADE_INCLUSION_FREE` is a proof that no command of the box comes closer than the
-/// sum of radii plus margin. A degenerate box tests one command. No broad phase: the test
+/// secondary over `[0, config.horizon]`, with `config.margin`, `config.max_slices` and
+/// `config.continuation` (the agent holds the command, or brakes after `config.dt`, as in
+/// `intervade_decide`): `INTERVADE_INCLUSION_FREE` is a proof that no command of the box
+/// comes closer than the sum of radii plus margin. A degenerate box tests one command. No broad phase: the test
 /// always runs. Uses no workspace.
 #[no_mangle]
 pub extern "C" fn intervade_test_box_secondary(
@@ -90,7 +92,7 @@ pub extern "C" fn intervade_test_box_secondary(
         let prepared = s.prepare(config.horizon).map_err(|e| Failure::core("secondary", e))?;
         // Sum of radii plus margin, rounded up as the core's decision does: never underestimated.
         let reach = ((agent.radius + prepared.radius).next_up() + config.margin).next_up();
-        let motion = PrimaryMotion { position: agent.state.position, velocity: b.velocity_enclosure(), then: None };
+        let motion = primary_motion(&agent, &b, &config);
         let r = test_motion_secondary(&motion, &prepared, reach, config.horizon, config.time);
         crate::ptr::write(out, "out", inclusion_code(r))
     })

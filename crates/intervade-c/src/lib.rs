@@ -36,7 +36,8 @@ mod workspace;
 
 pub use commands::{intervade_admissible, intervade_command_toward, intervade_command_velocity};
 pub use config::{
-    intervade_config, intervade_config_default, intervade_fallback, intervade_method, intervade_strategy,
+    intervade_config, intervade_config_default, intervade_continuation, intervade_fallback, intervade_method,
+    intervade_strategy,
 };
 pub use decide::{intervade_cost_fn, intervade_decide, intervade_decide_with_cost};
 pub use decision::{intervade_decision, intervade_paving_counts, intervade_secondary_result};

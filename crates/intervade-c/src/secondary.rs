@@ -109,7 +109,7 @@ pub struct intervade_random_mover {
 
 /// A cooperative neighbour (runs intervade too): random, unless it already decided this
 /// step and shared its command (`has_shared != 0`): then it holds `shared` over its first
-/// step and is random from there.
+/// step and is random from there, or brakes from there if `brakes_after != 0`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct intervade_cooperative {
@@ -117,6 +117,11 @@ pub struct intervade_cooperative {
     pub mover: intervade_random_mover,
     /// Non-zero if `shared` is set.
     pub has_shared: u32,
+    /// Non-zero: after the shared command's step it brakes (heading held, speed down by
+    /// `accel_max·dt` a step to `speed_min`), the protocol's contingency when every agent
+    /// decides with `INTERVADE_CONTINUATION_BRAKE`; zero (default): random within its
+    /// limits. No effect without `shared`.
+    pub brakes_after: u32,
     /// The command it chose for this step.
     pub shared: intervade_command,
 }
@@ -218,6 +223,7 @@ impl intervade_secondary {
                 Motion::Cooperative(Cooperative {
                     mover: c.mover.into(),
                     shared: (c.has_shared != 0).then(|| c.shared.into()),
+                    brakes_after: c.brakes_after != 0,
                 })
             }
             _ => {

@@ -14,8 +14,8 @@
 
 use intervade_core::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
 use intervade_core::{
-    decide, Agent, AgentState, Command, Config, Fallback, IBox3, Limits, Method, Motion, Secondary, Strategy, Vec3,
-    Workspace,
+    decide, Agent, AgentState, Command, Config, Continuation, Fallback, IBox3, Limits, Method, Motion, Secondary,
+    Strategy, Vec3, Workspace,
 };
 
 const STACK: usize = 1 << 20;
@@ -68,9 +68,12 @@ fn neighbours(path: &[Waypoint]) -> Vec<Secondary<'_>> {
     vec![
         Secondary::new(Motion::ConstantVelocity(cv(Vec3::ZERO, 50.0)), 0.5).unwrap(),
         Secondary::random(near, limits(), 0.125, 0.5).unwrap(),
-        Secondary::new(Motion::Cooperative(Cooperative { mover, shared: Some(Command::new(1.0, 2.5, 0.0)) }), 0.5)
-            .unwrap(),
-        Secondary::new(Motion::Cooperative(Cooperative { mover, shared: None }), 0.5).unwrap(),
+        Secondary::new(
+            Motion::Cooperative(Cooperative { mover, shared: Some(Command::new(1.0, 2.5, 0.0)), brakes_after: true }),
+            0.5,
+        )
+        .unwrap(),
+        Secondary::new(Motion::Cooperative(Cooperative { mover, shared: None, brakes_after: false }), 0.5).unwrap(),
         Secondary::new(Motion::Waypoints(Waypoints::new(path, 0.05).unwrap()), 0.4).unwrap(),
         Secondary::new(Motion::ConstantVelocity(cv(Vec3::new(0.8, -0.8, 0.0), 0.3)), 0.4).unwrap(),
         Secondary::sphere(Vec3::new(0.6, 1.0, 0.0), 0.3).unwrap(),
@@ -87,8 +90,20 @@ fn configs() -> Vec<Config> {
     ] {
         for strategy in [Strategy::GoalDirected, Strategy::MostClearance] {
             for fallback in [Fallback::MaxClearance, Fallback::Brake] {
-                let time = intervade_core::inclusion::TimeBisection { max_slices: 32 };
-                out.push(Config { method, strategy, fallback, time, grid: 16, horizon: 0.5, ..Config::default() });
+                for continuation in [Continuation::Hold, Continuation::Brake] {
+                    let time = intervade_core::inclusion::TimeBisection { max_slices: 32 };
+                    let (grid, horizon) = (16, 0.5);
+                    out.push(Config {
+                        method,
+                        strategy,
+                        fallback,
+                        continuation,
+                        time,
+                        grid,
+                        horizon,
+                        ..Config::default()
+                    });
+                }
             }
         }
     }
@@ -121,14 +136,17 @@ fn worst_case_stack_of_a_decision() {
         });
         let own = used - baseline;
         println!(
-            "stack {own:>6} B  n {}  tests {tests:>6}  fallback used {fallback:5}  {:?} {:?} {:?}",
+            "stack {own:>6} B  n {}  tests {tests:>6}  fallback used {fallback:5}  {:?} {:?} {:?} {:?}",
             around.len(),
             config.method,
             config.strategy,
-            config.fallback
+            config.fallback,
+            config.continuation
         );
         if own > worst.0 {
-            worst = (own, format!("{:?} {:?} {:?}", config.method, config.strategy, config.fallback));
+            let what =
+                format!("{:?} {:?} {:?} {:?}", config.method, config.strategy, config.fallback, config.continuation);
+            worst = (own, what);
         }
     }
     println!("worst decision stack: {} B ({}); thread start-up baseline {baseline} B", worst.0, worst.1);

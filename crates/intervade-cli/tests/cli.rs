@@ -124,6 +124,28 @@ fn within(x: f64, r: &Value) -> bool {
     lo <= x && x <= hi
 }
 
+/// Asserts that the chosen command of a `free --json` output lies in U and outside every
+/// collision box J, except (with `refine`) a J of a secondary it is checked free of alone.
+fn assert_chosen_outside_the_boxes(out: &Value, refine: bool) {
+    let c = &out["command"];
+    let (speed, yaw, pitch) =
+        (c["speed"].as_f64().unwrap_or(f64::NAN), c["yaw"].as_f64().unwrap_or(0.0), c["pitch"].as_f64().unwrap_or(0.0));
+    let u = &out["admissible"];
+    assert!(within(speed, &u["speed"]) && within(yaw, &u["yaw"]) && within(pitch, &u["pitch"]), "{c} not in U {u}");
+    for s in out["secondaries"].as_array().into_iter().flatten() {
+        let j = &s["collision_box"];
+        if !j.is_null() {
+            let inside = within(speed, &j["speed"]) && within(yaw, &j["yaw"]) && within(pitch, &j["pitch"]);
+            let refined = refine && s["check"] == "1";
+            assert!(
+                !inside || refined,
+                "chosen command {c} lies in the collision box of {} (refine {refine})",
+                s["name"]
+            );
+        }
+    }
+}
+
 #[test]
 fn free_on_the_documented_example() {
     let example = data("example_problem.json");
@@ -140,19 +162,12 @@ fn free_on_the_documented_example() {
     assert!(out["tests"].as_u64().unwrap_or(0) > 0);
     assert_eq!(out["fallback_used"], Value::Bool(false), "the example has free commands");
     assert_eq!(out["proved_free"], Value::Bool(true));
-    // The chosen command lies in U and outside every collision box (bisect: U minus J is proved)...
-    let c = &out["command"];
-    let (speed, yaw, pitch) =
-        (c["speed"].as_f64().unwrap_or(f64::NAN), c["yaw"].as_f64().unwrap_or(0.0), c["pitch"].as_f64().unwrap_or(0.0));
-    let u = &out["admissible"];
-    assert!(within(speed, &u["speed"]) && within(yaw, &u["yaw"]) && within(pitch, &u["pitch"]), "{c} not in U {u}");
-    for s in &secondaries {
-        let j = &s["collision_box"];
-        if !j.is_null() {
-            let inside = within(speed, &j["speed"]) && within(yaw, &j["yaw"]) && within(pitch, &j["pitch"]);
-            assert!(!inside, "chosen command {c} lies in the collision box of {}", s["name"]);
-        }
-    }
+    // The chosen command lies in U and outside every collision box (bisect: U minus J is
+    // proved), or inside one only if the refinement (`config.refine`, on in the example)
+    // proved it free of that secondary on its own...
+    let problem = json(&std::fs::read_to_string(&example).unwrap_or_default());
+    let refine = problem["config"]["refine"].as_bool().unwrap_or(true);
+    assert_chosen_outside_the_boxes(&out, refine);
     // ... and the interval test of the command alone proves it free against each secondary.
     for s in &secondaries {
         assert_eq!(s["check"], "1", "chosen command not proved free against {}", s["name"]);
@@ -262,6 +277,89 @@ fn free_rejects_an_unknown_method() {
         &["config.method.kind", "rrt"],
     );
     free_rejects("unknown_strategy", |p| p["config"]["strategy"] = "slowest".into(), &["config.strategy", "slowest"]);
+}
+
+#[test]
+fn free_rejects_an_unknown_continuation() {
+    free_rejects(
+        "unknown_continuation",
+        |p| p["config"]["continuation"] = "coast".into(),
+        &["config.continuation", "unknown variant", "coast", "hold", "brake"],
+    );
+    free_rejects(
+        "wrong_type_continuation",
+        |p| p["config"]["continuation"] = 1.into(),
+        &["config.continuation", "invalid type"],
+    );
+}
+
+#[test]
+fn free_rejects_a_wrong_type_of_refine() {
+    free_rejects("wrong_type_refine", |p| p["config"]["refine"] = "yes".into(), &["config.refine", "invalid type"]);
+    free_rejects("number_refine", |p| p["config"]["refine"] = 1.into(), &["config.refine", "invalid type"]);
+}
+
+#[test]
+fn free_rejects_a_bad_brakes_after() {
+    free_rejects(
+        "wrong_type_brakes_after",
+        |p| p["secondaries"][5]["brakes_after"] = "true".into(),
+        &["secondaries[5].brakes_after", "invalid type"],
+    );
+    // Only the cooperative type has it.
+    free_rejects(
+        "brakes_after_on_random",
+        |p| p["secondaries"][4]["brakes_after"] = true.into(),
+        &["secondaries[4].brakes_after", "does not apply", "random"],
+    );
+}
+
+/// `free --json` on the example with `change` applied.
+fn free_json(test: &str, change: impl FnOnce(&mut Value)) -> Value {
+    let file = broken(test, change);
+    json(&ok(&["free", file.to_str().unwrap_or(""), "--json"]))
+}
+
+#[test]
+fn free_accepts_continuation_refine_and_brakes_after() {
+    // The example states the defaults; leaving them out changes nothing.
+    let defaults = free_json("defaults_left_out", |p| {
+        if let Some(c) = p["config"].as_object_mut() {
+            c.remove("continuation");
+            c.remove("refine");
+        }
+        if let Some(s) = p["secondaries"][5].as_object_mut() {
+            s.remove("brakes_after");
+        }
+    });
+    let example = json(&ok(&["free", data("example_problem.json").to_str().unwrap_or(""), "--json"]));
+    for k in ["tests", "command", "secondaries", "proved_free"] {
+        assert_eq!(defaults[k], example[k], "{k} differs with the defaults left out");
+    }
+    // Every new value is accepted; the decision is a command, proved or flagged.
+    let braking = free_json("brake_no_refine", |p| {
+        p["config"]["continuation"] = "brake".into();
+        p["config"]["refine"] = false.into();
+        p["secondaries"][5]["brakes_after"] = true.into();
+    });
+    assert!(braking["command"]["speed"].as_f64().is_some(), "{braking}");
+    assert_ne!(braking["proved_free"], braking["fallback_used"], "neither proved nor flagged: {braking}");
+    // Refinement only adds tests (of candidates inside collision boxes); without it the
+    // chosen command is outside every collision box.
+    for continuation in ["hold", "brake"] {
+        let with = |refine: bool| {
+            free_json(&format!("refine_{refine}_{continuation}"), |p| {
+                p["config"]["continuation"] = continuation.into();
+                p["config"]["refine"] = refine.into();
+            })
+        };
+        let (refined, plain) = (with(true), with(false));
+        assert_chosen_outside_the_boxes(&plain, false);
+        assert_chosen_outside_the_boxes(&refined, true);
+        let tests = |v: &Value| v["tests"].as_u64().unwrap_or(0);
+        let (t_refined, t_plain) = (tests(&refined), tests(&plain));
+        assert!(t_plain > 0 && t_refined >= t_plain, "{continuation}: refine {t_refined} tests, without {t_plain}");
+    }
 }
 
 #[test]

@@ -84,7 +84,10 @@ fn decide_once(input: ProbeInput) -> Result<Real, intervade::Error> {
             0.4,
         )?,
         Secondary::new(Motion::Waypoints(Waypoints::new(&path, 0.05)?), 0.4)?,
-        Secondary::new(Motion::Cooperative(Cooperative { mover, shared: Some(Command::new(1.0, 2.0, 0.0)) }), 0.5)?,
+        Secondary::new(
+            Motion::Cooperative(Cooperative { mover, shared: Some(Command::new(1.0, 2.0, 0.0)), brakes_after: false }),
+            0.5,
+        )?,
     ];
     let method = match input.method {
         0 => Method::Seed { steps: [10, 10, 10] },

@@ -6,7 +6,7 @@ use crate::model::{PyAgent, PyCommand, PyCommandBox, PyInclusion, PySector};
 use crate::secondary::PySecondary;
 use intervade::decide::{Buffers, PavingCounts, SecondaryResult};
 use intervade::inclusion::TimeBisection;
-use intervade::{Command, CommandBox, Config, Fallback, Method, Secondary, Strategy};
+use intervade::{Command, CommandBox, Config, Continuation, Fallback, Method, Secondary, Strategy};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -16,6 +16,8 @@ use std::cell::RefCell;
 pub const STRATEGIES: &str = "goal_directed, fastest, least_change, most_clearance";
 /// Names accepted for `fallback`.
 pub const FALLBACKS: &str = "max_clearance, brake";
+/// Names accepted for `continuation`.
+pub const CONTINUATIONS: &str = "hold, brake";
 
 /// A count (`>= 0`) from a Python int, as a `ValueError` naming `field` if negative.
 pub fn count(field: &str, v: i64) -> PyResult<usize> {
@@ -26,8 +28,11 @@ pub fn count(field: &str, v: i64) -> PyResult<usize> {
 /// parameters (`steps` per dimension for seed and bisect; `eps` and `max_boxes` for paving),
 /// `strategy` ("goal_directed", "fastest", "least_change", "most_clearance"), `fallback`
 /// ("max_clearance", "brake") when nothing is proved free, step `dt` (s), look-ahead
-/// `horizon` >= dt (s; None: dt), `margin` (m) added to the radii, `time_slices` per
-/// inclusion test, candidate `grid` per dimension.
+/// `horizon` >= dt (s; None: dt), `continuation` over [dt, horizon] ("hold" the command or
+/// "brake": heading held, speed down by accel_max·dt a step to speed_min), `margin` (m)
+/// added to the radii, `time_slices` per inclusion test, candidate `grid` per dimension,
+/// `refine` (bisect: test a candidate inside collision boxes on its own against those
+/// secondaries; False: the free set is U minus the boxes, fewer tests).
 #[pyclass(name = "Config", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyConfig {
@@ -68,7 +73,8 @@ impl Default for PyConfig {
 impl PyConfig {
     #[new]
     #[pyo3(signature = (*, method="bisect", steps=(10, 10, 10), eps=0.05, max_boxes=256, strategy="goal_directed",
-        fallback="max_clearance", dt=0.125, horizon=None, margin=0.0, time_slices=4, grid=5))]
+        fallback="max_clearance", dt=0.125, horizon=None, continuation="hold", margin=0.0, time_slices=4, grid=5,
+        refine=true))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         method: &str,
@@ -79,9 +85,11 @@ impl PyConfig {
         fallback: &str,
         dt: f64,
         horizon: Option<f64>,
+        continuation: &str,
         margin: f64,
         time_slices: i64,
         grid: i64,
+        refine: bool,
     ) -> PyResult<Self> {
         let steps = [count("config.steps", steps.0)?, count("config.steps", steps.1)?, count("config.steps", steps.2)?];
         let max_boxes = count("config.max_boxes", max_boxes)?;
@@ -99,12 +107,14 @@ impl PyConfig {
         let core = Config {
             dt,
             horizon: horizon.unwrap_or(dt),
+            continuation: parse_name::<Continuation>("config.continuation", continuation, CONTINUATIONS)?,
             margin,
             method,
             strategy: parse_name::<Strategy>("config.strategy", strategy, STRATEGIES)?,
             fallback: parse_name::<Fallback>("config.fallback", fallback, FALLBACKS)?,
             time: TimeBisection { max_slices: count("config.time_slices", time_slices)? },
             grid: count("config.grid", grid)?,
+            refine,
         };
         core.validate().map_err(crate::errors::core)?;
         Ok(Self { core, steps, eps, max_boxes })
@@ -150,6 +160,11 @@ impl PyConfig {
     fn horizon(&self) -> f64 {
         self.core.horizon
     }
+    /// What the primary does over [dt, horizon]: "hold" or "brake".
+    #[getter]
+    fn continuation(&self) -> String {
+        name_of(&self.core.continuation)
+    }
     /// Extra distance added to the sum of radii (m).
     #[getter]
     fn margin(&self) -> f64 {
@@ -165,6 +180,11 @@ impl PyConfig {
     fn grid(&self) -> usize {
         self.core.grid
     }
+    /// Bisect: whether candidates inside collision boxes are tested on their own.
+    #[getter]
+    fn refine(&self) -> bool {
+        self.core.refine
+    }
 
     /// The settings as keyword arguments of `Config`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -177,9 +197,11 @@ impl PyConfig {
         d.set_item("fallback", self.fallback())?;
         d.set_item("dt", self.core.dt)?;
         d.set_item("horizon", self.core.horizon)?;
+        d.set_item("continuation", self.continuation())?;
         d.set_item("margin", self.core.margin)?;
         d.set_item("time_slices", self.core.time.max_slices)?;
         d.set_item("grid", self.core.grid)?;
+        d.set_item("refine", self.core.refine)?;
         Ok(d)
     }
 

@@ -148,18 +148,22 @@ impl PySecondary {
     }
 
     /// A cooperative neighbour: a random mover that may have shared the command it chose
-    /// for this step (`shared`); it is then predictable over the first step.
+    /// for this step (`shared`); it is then predictable over the first step, and random
+    /// after it, or with `brakes_after=True` braking after it (heading held, speed down by
+    /// accel_max·dt a step to speed_min: the protocol's contingency when every agent decides
+    /// with `continuation="brake"`; no effect without `shared`).
     #[staticmethod]
-    #[pyo3(signature = (state, limits, dt, radius, shared=None))]
+    #[pyo3(signature = (state, limits, dt, radius, shared=None, *, brakes_after=false))]
     fn cooperative(
         state: &Bound<'_, PyAny>,
         limits: PyRef<'_, PyLimits>,
         dt: f64,
         radius: f64,
         shared: Option<PyRef<'_, PyCommand>>,
+        brakes_after: bool,
     ) -> PyResult<Self> {
         let mover = RandomMover { state: sensed(state, "state")?, limits: limits.0, dt };
-        let c = Cooperative { mover, shared: shared.map(|c| c.0) };
+        let c = Cooperative { mover, shared: shared.map(|c| c.0), brakes_after };
         OwnedSecondary::new(OwnedMotion::Plain(Motion::Cooperative(c)), radius).map(Self)
     }
 
@@ -174,6 +178,15 @@ impl PySecondary {
     #[getter]
     fn radius(&self) -> f64 {
         self.0.radius
+    }
+
+    /// A cooperative neighbour's `brakes_after`; None for every other type.
+    #[getter]
+    fn brakes_after(&self) -> Option<bool> {
+        match &self.0.motion {
+            OwnedMotion::Plain(Motion::Cooperative(c)) => Some(c.brakes_after),
+            _ => None,
+        }
     }
 
     /// A box (3 intervals) holding every position over [0, horizon]: the secondary's

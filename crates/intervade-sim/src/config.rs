@@ -144,12 +144,17 @@ pub struct OrcaParams {
     pub time_horizon: f64,
     /// Nearest sensed neighbours ORCA takes into account.
     pub max_neighbours: usize,
+    /// Half-side (m/s) of the seeded perturbation of the preferred velocity (RVO2's remedy
+    /// for deadlocks of perfect symmetry); 0: none.
+    pub perturbation: f64,
 }
 
 impl Default for OrcaParams {
-    /// RVO2-3D's Sphere example: time horizon 10 s, 10 neighbours.
+    /// RVO2-3D's Sphere example: time horizon 10 s, 10 neighbours; the perturbation of
+    /// its Blocks and Circle examples, 10 times larger (theirs is 1e-4 m/s, in `f32` near
+    /// speeds of 1–2 m/s: a few ulps).
     fn default() -> Self {
-        Self { time_horizon: 10.0, max_neighbours: 10 }
+        Self { time_horizon: 10.0, max_neighbours: 10, perturbation: 1e-3 }
     }
 }
 

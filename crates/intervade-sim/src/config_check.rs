@@ -51,6 +51,7 @@ impl SimConfig {
         }
         non_negative("config.sensing_range", self.sensing_range)?;
         positive("config.orca.time_horizon", self.orca.time_horizon)?;
+        non_negative("config.orca.perturbation", self.orca.perturbation)?;
         if self.orca.max_neighbours == 0 {
             return Err(SimError::new("config.orca.max_neighbours", "must be at least 1"));
         }

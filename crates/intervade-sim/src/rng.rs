@@ -14,6 +14,8 @@ pub(crate) enum Purpose {
     Priority = 3,
     /// Scenario generators.
     Layout = 4,
+    /// Perturbation of a preferred velocity.
+    Perturbation = 5,
 }
 
 /// SplitMix64 finaliser: a bijective mix of 64 bits.

@@ -138,6 +138,8 @@ static void decision_loop(void) {
   MUST(intervade_config_default(&config, NULL));
   config.horizon = 0.5; /* four steps of look-ahead */
   CHECK(config.method == INTERVADE_METHOD_BISECT && config.dt == 0.125, "default config: bisect, dt 0.125 s");
+  CHECK(config.continuation == INTERVADE_CONTINUATION_HOLD && config.refine,
+        "default config: continuation hold, refinement on");
 
   const intervade_limits limits = ground_limits();
   intervade_agent robot;
@@ -342,6 +344,20 @@ static void bad_inputs(void) {
   CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.method") == 0,
         "an unknown method value is rejected on config.method");
 
+  config.method = INTERVADE_METHOD_BISECT;
+  config.continuation = 7;
+  s = intervade_decide(&robot, &preferred, NULL, 0, &config, ws, &d, &err);
+  printf("# %s: %s: %s\n", intervade_status_name(s), err.field, err.reason);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.continuation") == 0,
+        "an unknown continuation value is rejected on config.continuation");
+  intervade_command_box u;
+  MUST(intervade_admissible(&robot, config.dt, &u, NULL));
+  intervade_inclusion t;
+  s = intervade_test_box_secondary(&robot, &u, &bad[0], &config, &t, &err);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.continuation") == 0,
+        "intervade_test_box_secondary rejects it too");
+  config.continuation = INTERVADE_CONTINUATION_HOLD;
+
   config.method = INTERVADE_METHOD_PAVING;
   s = intervade_decide(&robot, &preferred, NULL, 0, &config, ws, &d, &err);
   CHECK(s == INTERVADE_STATUS_CAPACITY, "paving needs workspace boxes");
@@ -365,11 +381,80 @@ static void bad_inputs(void) {
   CHECK(strcmp(intervade_status_name(12345), "INTERVADE_STATUS_UNKNOWN") == 0, "unknown codes have a name too");
 }
 
+/* The braking contingency and the refinement switch: a robot that brakes after each step
+ * (INTERVADE_CONTINUATION_BRAKE) among a random mover and a cooperative peer that brakes after
+ * its shared step (brakes_after), with and without refinement. */
+static void continuation_and_refine(void) {
+  intervade_workspace *ws = NULL;
+  MUST(intervade_workspace_init(workspace_memory, sizeof workspace_memory, MAX_NEIGHBOURS, 0, &ws, NULL));
+  const intervade_limits limits = ground_limits();
+  intervade_agent robot;
+  memset(&robot, 0, sizeof robot);
+  robot.state.speed = 1.0;
+  robot.limits = limits;
+  robot.radius = 0.5;
+
+  intervade_secondary around[2];
+  memset(around, 0, sizeof around);
+  around[0].kind = INTERVADE_SECONDARY_RANDOM;
+  around[0].radius = 0.5;
+  around[0].data.random.state = exact(v3(2.2, 0, 0), 1.0, PI);
+  around[0].data.random.limits = limits;
+  around[0].data.random.dt = 0.125;
+  const intervade_command peer_command = {0.8, PI / 2, 0.0};
+  around[1].kind = INTERVADE_SECONDARY_COOPERATIVE;
+  around[1].radius = 0.5;
+  around[1].data.cooperative.mover.state = exact(v3(1.0, -2.0, 0), peer_command.speed, peer_command.yaw);
+  around[1].data.cooperative.mover.limits = limits;
+  around[1].data.cooperative.mover.dt = 0.125;
+  around[1].data.cooperative.has_shared = 1;
+  around[1].data.cooperative.shared = peer_command;
+  around[1].data.cooperative.brakes_after = 1;
+
+  intervade_config config;
+  MUST(intervade_config_default(&config, NULL));
+  config.horizon = 0.5;
+  intervade_command preferred = {2.0, 0.0, 0.0};
+  size_t tests[2][2]; /* [continuation][refine] */
+  int reported = 1, confirmed = 1;
+  for (int c = 0; c < 2; c++) {
+    for (int r = 0; r < 2; r++) {
+      config.continuation = c == 0 ? INTERVADE_CONTINUATION_HOLD : INTERVADE_CONTINUATION_BRAKE;
+      config.refine = r == 1;
+      intervade_decision d;
+      intervade_error err;
+      intervade_status s = intervade_decide(&robot, &preferred, around, 2, &config, ws, &d, &err);
+      if (s != INTERVADE_STATUS_OK) {
+        printf("not ok - continuation %d refine %d: %s %s: %s\n", c, r, intervade_status_name(s), err.field, err.reason);
+        exit(1);
+      }
+      printf("# continuation %s, refine %d: command (%.3f, %.3f), proved free %d, %zu tests\n",
+             c == 0 ? "hold" : "brake", r, d.command.speed, d.command.yaw, d.proved_free, d.tests);
+      reported &= d.proved_free != d.fallback_used;
+      tests[c][r] = d.tests;
+      if (d.proved_free) { /* the test of the command alone, with the same continuation, agrees */
+        intervade_config check = config;
+        check.max_slices = 32;
+        intervade_command_box chosen = {pt(d.command.speed), pt(d.command.yaw), pt(d.command.pitch)};
+        for (int j = 0; j < 2; j++) {
+          intervade_inclusion t;
+          MUST(intervade_test_box_secondary(&robot, &chosen, &around[j], &check, &t, NULL));
+          confirmed &= t == INTERVADE_INCLUSION_FREE;
+        }
+      }
+    }
+  }
+  CHECK(reported, "every continuation and refine setting decides, proved free or flagged as the fallback's");
+  CHECK(confirmed, "each proved-free command passes intervade_test_box_secondary with its continuation");
+  CHECK(tests[0][0] <= tests[0][1] && tests[1][0] <= tests[1][1], "refinement only adds inclusion tests");
+}
+
 int main(void) {
   printf("# intervade %s\n", intervade_version());
   table1();
   decision_loop();
   bad_inputs();
+  continuation_and_refine();
   printf("# %d checks passed\n", checks);
   return 0;
 }

@@ -91,6 +91,7 @@ intervade_secondary peer(const intervade_agent &other, const intervade_command *
   s.radius = other.radius;
   s.data.cooperative.mover = random_mover(other.state.position, other.state.speed, other.state.yaw, dt, 0).data.random;
   s.data.cooperative.has_shared = shared != nullptr;
+  s.data.cooperative.brakes_after = 0;  // random after its shared step (the default continuation)
   if (shared != nullptr) s.data.cooperative.shared = *shared;
   return s;
 }
@@ -127,6 +128,8 @@ void crossing() {
 
   intervade_config config_a{};
   must(intervade_config_default(&config_a, &e), e, "config");
+  check(config_a.continuation == INTERVADE_CONTINUATION_HOLD && config_a.refine,
+        "default config: continuation hold, refinement on");
   config_a.horizon = 0.5;
   config_a.method = INTERVADE_METHOD_PAVING;
   config_a.paving_max_boxes = kBoxes;

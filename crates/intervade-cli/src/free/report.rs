@@ -74,6 +74,10 @@ pub struct FreeSetOut {
     pub boxes: Vec<BoxOut>,
     /// Paving: the counts of the paving.
     pub paving: Option<PavingCounts>,
+    /// Bisect with `config.refine`: F also holds the commands inside a J that a test of the
+    /// command alone proved free of that J's secondary (text output only).
+    #[serde(skip)]
+    pub refined: bool,
 }
 
 /// A box of commands, each dimension `[lo, hi]` (m/s, rad, rad).
@@ -175,6 +179,7 @@ pub fn build_report(file: &str, p: &Problem, s: &Solved) -> FreeReport {
         representation: if paving { "paving" } else { "admissible_minus_collision_boxes" },
         boxes: s.free_boxes.iter().copied().map(BoxOut::from).collect(),
         paving: d.paving,
+        refined: p.config.refine && matches!(p.config.method, Method::Bisect { .. }),
     };
     FreeReport {
         problem: file.to_string(),

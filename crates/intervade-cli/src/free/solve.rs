@@ -2,8 +2,8 @@
 
 use crate::cli_error::{CliError, CliResult};
 use crate::problem::Problem;
-use intervade::decide::{Buffers, SecondaryResult};
 use intervade::decide::primary_motion;
+use intervade::decide::{Buffers, SecondaryResult};
 use intervade::inclusion::{test_motion_secondary, TimeBisection, MAX_SLICES};
 use intervade::{decide_with, Command, CommandBox, Decision, IBox3, Inclusion, Method, Secondary};
 

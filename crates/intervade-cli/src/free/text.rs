@@ -49,6 +49,12 @@ pub fn render(r: &FreeReport) -> String {
                 p.free, p.colliding, p.undecided, p.tested, p.free_dropped
             );
         }
+        None if r.free_set.refined => {
+            let _ = writeln!(
+                out,
+                "free set: U minus the collision boxes above, plus the commands in them proved free alone (refine)"
+            );
+        }
         None => {
             let _ = writeln!(out, "free set: U minus the collision boxes above");
         }

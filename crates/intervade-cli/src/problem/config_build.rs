@@ -65,13 +65,14 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
     let config = Config {
         dt,
         horizon,
+        continuation: c.continuation,
         margin: non_negative("config.margin", c.margin)?,
         method,
         strategy: c.strategy,
         fallback: c.fallback,
         time: TimeBisection { max_slices: c.time_slices },
         grid: c.grid,
-        refine: true,
+        refine: c.refine,
     };
     config.validate().map_err(|e| core_error("config", e))?;
     Ok(config)

@@ -4,7 +4,7 @@
 //! `_deg`; positions and velocities of secondaries may be intervals per axis.
 
 use super::secondary_schema::SecondaryInput;
-use intervade::{Fallback, Strategy};
+use intervade::{Continuation, Fallback, Strategy};
 use serde::{Deserialize, Serialize};
 
 /// One decision problem: the primary, what it wants, who is around, and the settings.
@@ -22,7 +22,7 @@ pub struct ProblemInput {
     /// Obstacles and other agents.
     #[serde(default)]
     pub secondaries: Vec<SecondaryInput>,
-    /// Step, horizon, margin, method, strategy, fallback.
+    /// Step, horizon, continuation, margin, method, strategy, fallback, refinement.
     #[serde(default)]
     pub config: ConfigInput,
 }
@@ -113,6 +113,9 @@ pub struct ConfigInput {
     /// Look-ahead (s), at least `dt`. Default: `dt`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub horizon: Option<f64>,
+    /// What the primary does over `[dt, horizon]`: `hold` its command or `brake`. Default `hold`.
+    #[serde(deserialize_with = "by_name")]
+    pub continuation: Continuation,
     /// Extra distance added to the sum of radii (m). Default 0.
     pub margin: f64,
     /// Collision-set method. Default bisect with 10 steps per dimension.
@@ -125,6 +128,21 @@ pub struct ConfigInput {
     pub time_slices: usize,
     /// Candidates per dimension of the grid over U (seed, bisect), 1..=16. Default 5.
     pub grid: usize,
+    /// Bisect: test a candidate inside collision boxes on its own against those secondaries.
+    /// Default true.
+    pub refine: bool,
+}
+
+/// A unit enum from its name. serde_json reports any non-string where an enum is expected as
+/// a syntax error, which loses the field path; read a string first, so that a wrong type is
+/// an `invalid type` error at the field and an unknown name an `unknown variant` one.
+fn by_name<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: serde::de::DeserializeOwned,
+{
+    let name = String::deserialize(d)?;
+    serde_json::from_value(serde_json::Value::String(name)).map_err(serde::de::Error::custom)
 }
 
 impl Default for ConfigInput {
@@ -133,12 +151,14 @@ impl Default for ConfigInput {
         Self {
             dt: c.dt,
             horizon: None,
+            continuation: c.continuation,
             margin: c.margin,
             method: MethodInput::default(),
             strategy: c.strategy,
             fallback: c.fallback,
             time_slices: c.time.max_slices,
             grid: c.grid,
+            refine: c.refine,
         }
     }
 }

@@ -54,7 +54,7 @@ fn allowed(kind: SecondaryKind) -> &'static [&'static str] {
         SecondaryKind::Waypoints => &["points", "tolerance"],
         SecondaryKind::Random => MOVER,
         SecondaryKind::Cooperative => {
-            &["position", "speed", "yaw", "yaw_deg", "pitch", "pitch_deg", "limits", "dt", "shared"]
+            &["position", "speed", "yaw", "yaw_deg", "pitch", "pitch_deg", "limits", "dt", "shared", "brakes_after"]
         }
     }
 }
@@ -77,6 +77,7 @@ fn present(s: &SecondaryInput) -> Vec<&'static str> {
         ("limits", s.limits.is_some()),
         ("dt", s.dt.is_some()),
         ("shared", s.shared.is_some()),
+        ("brakes_after", s.brakes_after.is_some()),
     ];
     flags.iter().filter(|(_, on)| *on).map(|(n, _)| *n).collect()
 }
@@ -140,7 +141,8 @@ pub fn build_secondary(index: usize, s: &SecondaryInput, dt: f64) -> CliResult<O
         SecondaryKind::Cooperative => {
             let mover = build_mover(&path, s, dt)?;
             let shared = s.shared.as_ref().map(|c| build_command(&join(&path, "shared"), c)).transpose()?;
-            OwnedMotion::Cooperative(Cooperative { mover, shared })
+            let brakes_after = s.brakes_after.unwrap_or(false);
+            OwnedMotion::Cooperative(Cooperative { mover, shared, brakes_after })
         }
     };
     let name = s.name.clone().unwrap_or_else(|| format!("#{index}"));

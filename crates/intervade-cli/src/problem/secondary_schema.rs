@@ -20,7 +20,7 @@ pub enum SecondaryKind {
     /// Anything its limits allow: `position`, `speed`, `yaw`, `pitch` (intervals allowed),
     /// `limits`, `dt`, `radius`.
     Random,
-    /// Runs intervade too: as `random`, plus an optional `shared` command.
+    /// Runs intervade too: as `random`, plus an optional `shared` command and `brakes_after`.
     Cooperative,
 }
 
@@ -96,6 +96,10 @@ pub struct SecondaryInput {
     /// cooperative: the command it shared for this step, if it decided already.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shared: Option<CommandInput>,
+    /// cooperative: after the `shared` command's step it brakes (the protocol's
+    /// contingency) instead of being random. Default false.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub brakes_after: Option<bool>,
 }
 
 /// One timed waypoint.

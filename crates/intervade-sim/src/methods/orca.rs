@@ -13,10 +13,12 @@
 //! agents' relative velocity is exactly the collision cut-off, which the runs do not hit.
 
 use super::{obstacle_closest, Context};
+use crate::rng::{stream, Purpose};
 use crate::spec::AgentKind;
 use alloc::borrow::Cow;
 use dodgy_3d::{Agent as OrcaAgent, AvoidanceOptions, Vec3 as G};
 use intervade::Vec3;
+use rand::RngExt;
 
 fn g(v: Vec3) -> G {
     G::new(v.x as f32, v.y as f32, v.z as f32)
@@ -56,7 +58,7 @@ pub(crate) fn velocity(ctx: &Context, i: usize, inflate: f64) -> Vec3 {
             avoidance_responsibility: 0.0,
         }));
     }
-    let preferred = g(ctx.preferred(i).velocity());
+    let preferred = g(ctx.preferred(i).velocity()) + perturbation(ctx, i);
     let options = AvoidanceOptions { time_horizon: ctx.config.orca.time_horizon as f32 };
     let v = agent.compute_avoiding_velocity(
         &neighbours,
@@ -66,4 +68,18 @@ pub(crate) fn velocity(ctx: &Context, i: usize, inflate: f64) -> Vec3 {
         &options,
     );
     Vec3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
+}
+
+/// RVO2's remedy for deadlocks of perfect symmetry (its Blocks and Circle examples): the
+/// preferred velocity moved by a tiny seeded amount, uniform in a cube of half-side
+/// `orca.perturbation`. Two robots crossing at right angles otherwise slow down together
+/// and never pass.
+fn perturbation(ctx: &Context, i: usize) -> G {
+    let amp = ctx.config.orca.perturbation as f32;
+    if amp <= 0.0 {
+        return G::ZERO;
+    }
+    let mut rng = stream(ctx.config.seed, Purpose::Perturbation, i as u64, ctx.step as u64, 0);
+    let mut u = || rng.random_range(-amp..=amp);
+    G::new(u(), u(), u())
 }
