@@ -12,10 +12,13 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import intervade as iv
-from truth import Rng, Truth, min_distance
+from truth import Rng, Truth, min_distance, primary_path
 
 COMMANDS_PER_PROBLEM = 40
 MOTIONS_PER_COMMAND = 3
+# Decisions toward other random preferences per problem: they exercise bisect's refinement,
+# whose choices lie inside collision boxes and are proved one by one.
+REFINED_DECISIONS = 4
 KINDS = ("sphere", "aabb", "constant_velocity", "waypoints", "random", "cooperative")
 
 unit = st.floats(0.0, 1.0, allow_nan=False)
@@ -92,8 +95,9 @@ def secondary(draw, dt: float, horizon: float) -> Truth:
     u = iv.CommandBox.admissible(iv.AgentState(at, speed, yaw, pitch), lim, dt)
     shared = iv.Command(lerp(draw(unit), u.speed.lo, u.speed.hi), lerp(draw(unit), u.yaw.lo, u.yaw.hi),
                         lerp(draw(unit), u.pitch.lo, u.pitch.hi))
-    s = iv.Secondary.cooperative(state, lim, dt, radius, shared)
-    return Truth(kind, radius, s, sensed=sensed, limits=lim, dt=dt, shared=shared)
+    brakes_after = draw(st.booleans())
+    s = iv.Secondary.cooperative(state, lim, dt, radius, shared, brakes_after=brakes_after)
+    return Truth(kind, radius, s, sensed=sensed, limits=lim, dt=dt, shared=shared, brakes_after=brakes_after)
 
 
 @st.composite
@@ -103,9 +107,11 @@ def problem(draw):
                           lerp(draw(unit), -lim.pitch_max, lim.pitch_max))
     agent = iv.Agent(state, lim, lerp(draw(unit), 0.05, 0.6))
     dt = lerp(draw(unit), 0.05, 0.3)
-    horizon = dt * draw(st.integers(1, 3))
+    # A third brake after the step, over up to 8 steps (to cover stops within the horizon).
+    continuation = "brake" if draw(st.integers(0, 2)) == 0 else "hold"
+    horizon = dt * draw(st.integers(1, 8 if continuation == "brake" else 3))
     truths = draw(st.lists(secondary(dt, horizon), min_size=1, max_size=4))
-    return agent, dt, horizon, truths, draw(st.integers(0, 2**32 - 1))
+    return agent, dt, horizon, continuation, truths, draw(st.integers(0, 2**32 - 1))
 
 
 def command_in(rng: Rng, u: iv.CommandBox) -> iv.Command:
@@ -124,68 +130,79 @@ def in_free_boxes(d: iv.Decision, c: iv.Command) -> bool:
     return any(b.contains(c) for b in d.free_boxes)
 
 
-def check(method: iv.Config, case) -> int:
-    agent, dt, horizon, truths, seed = case
+def check(method: iv.Config, case) -> tuple[int, int]:
+    """(proved-free samples checked, of which from refined choices)."""
+    agent, dt, horizon, continuation, truths, seed = case
     rng = Rng(seed)
-    config = method.replace(dt=dt, horizon=horizon)
+    config = method.replace(dt=dt, horizon=horizon, continuation=continuation)
     secondaries = [t.secondary for t in truths]
     u = agent.admissible(dt)
     preferred = command_in(rng, u)
+
+    def toward(c: iv.Command):
+        target = np.array(c.velocity())
+        return lambda x: float(np.sum((np.array(x.velocity()) - target) ** 2))
+
     fast = iv.decide(agent, preferred, secondaries, config)
     # A user cost skips the fast path: the whole free set is computed and sampled.
-    target = np.array(preferred.velocity())
-    d = iv.decide(agent, preferred, secondaries, config,
-                  cost=lambda c: float(np.sum((np.array(c.velocity()) - target) ** 2)))
-    samples = 0
+    others = [iv.decide(agent, preferred, secondaries, config, cost=toward(command_in(rng, u)))
+              for _ in range(REFINED_DECISIONS)]
+    d = iv.decide(agent, preferred, secondaries, config, cost=toward(preferred))
+    chosen = [(x.command, x.proved_free) for x in [fast, d, *others]]
+    drawn = [command_in(rng, u) for _ in range(COMMANDS_PER_PROBLEM)]
+    drawn = [(c, in_free_boxes(d, c) if config.method == "paving" else free_of_boxes(d, c)) for c in drawn]
+    samples = refined = 0
     p = np.array(agent.state.position)
-    for i in range(COMMANDS_PER_PROBLEM):
-        c = fast.command if i == 0 else d.command if i == 1 else command_in(rng, u)
-        if i == 0:
-            proved = fast.proved_free
-        elif i == 1:
-            proved = d.proved_free
-        else:
-            proved = in_free_boxes(d, c) if config.method == "paving" else free_of_boxes(d, c)
+    lim = agent.limits
+    brake = (lim.accel_max, lim.speed_min) if continuation == "brake" else None
+    for c, proved in chosen + drawn:
         if not proved:
             continue
-        v = np.array(c.velocity())
+        by_refinement = config.method == "bisect" and not free_of_boxes(d, c)
+        path = primary_path(p, c, dt, horizon, brake)
         for t in truths:
             for _ in range(MOTIONS_PER_COMMAND):
-                dist = min_distance(p, v, t, rng, horizon)
+                dist = min_distance(path, t, rng, horizon)
                 reach = agent.radius + t.radius
                 assert dist >= reach - 1e-9, (
-                    f"command {c} proved free by {config.method} comes within {dist} < {reach} of {t.kind} {t.secondary}"
+                    f"command {c} proved free by {config.method} ({continuation}) comes within {dist} < {reach} "
+                    f"of {t.kind} {t.secondary}"
                 )
                 samples += 1
-    return samples
+                refined += by_refinement
+    return samples, refined
 
 
-def run(method: iv.Config, examples: int, min_samples: int) -> None:
-    total = [0]
+def run(method: iv.Config, examples: int, min_samples: int, min_refined: int) -> None:
+    total = [0, 0]
 
     @settings(max_examples=examples, derandomize=True, deadline=None, database=None,
               suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
     @given(problem())
     def prop(case) -> None:
-        total[0] += check(method, case)
+        samples, refined = check(method, case)
+        total[0] += samples
+        total[1] += refined
 
     prop()
-    print(f"{method.method}: {total[0]} samples over {examples} problems")
+    print(f"{method.method}: {total[0]} samples ({total[1]} from refined choices) over {examples} problems")
     assert total[0] >= min_samples, f"only {total[0]} proved-free samples checked (want {min_samples})"
+    assert total[1] >= min_refined, f"only {total[1]} samples from refined choices (want {min_refined})"
 
 
 def test_bisect_never_proves_a_colliding_command_free() -> None:
-    run(iv.Config(method="bisect", steps=(10, 10, 10)), 250, 5000)
+    run(iv.Config(method="bisect", steps=(10, 10, 10)), 250, 5000, 100)
 
 
 def test_paving_never_proves_a_colliding_command_free() -> None:
-    run(iv.Config(method="paving", eps=0.05, max_boxes=200), 250, 5000)
+    run(iv.Config(method="paving", eps=0.05, max_boxes=200), 250, 5000, 0)
 
 
 def test_truth_finds_collisions() -> None:
     """The oracle is not vacuous: a command straight into a sphere is found to collide."""
     sphere = Truth("sphere", 0.5, iv.Secondary.sphere((1.0, 0.0, 0.0), 0.5), center=np.array([1.0, 0.0, 0.0]))
-    d = min_distance(np.zeros(3), np.array([1.0, 0.0, 0.0]), sphere, Rng(0), 1.0)
+    path = primary_path(np.zeros(3), iv.Command(1.0, 0.0, 0.0), 0.125, 1.0)
+    d = min_distance(path, sphere, Rng(0), 1.0)
     assert math.isclose(d, 0.0, abs_tol=1e-12)
 
 

@@ -62,6 +62,8 @@ class Truth:
     limits: Optional[iv.Limits] = None
     dt: float = 0.0
     shared: Optional[iv.Command] = None
+    # A cooperative mover that brakes after its shared step (the protocol's contingency).
+    brakes_after: bool = False
 
 
 def segments_of(truth: Truth, rng: Rng, horizon: float) -> List[Tuple[float, float, Vec, Vec]]:
@@ -93,6 +95,8 @@ def segments_of(truth: Truth, rng: Rng, horizon: float) -> List[Tuple[float, flo
     while step * dt < horizon:
         if step == 0 and truth.shared is not None:
             speed, yaw, pitch = truth.shared.speed, truth.shared.yaw, truth.shared.pitch
+        elif truth.brakes_after:
+            speed = max(speed - lim.accel_max * dt, lim.speed_min)
         else:
             speed = min(max(speed + rng.range(-1, 1) * lim.accel_max * dt, lim.speed_min), lim.speed_max)
             yaw += rng.range(-1, 1) * lim.yaw_rate_max * dt
@@ -146,10 +150,35 @@ def min_distance_to_aabb(p: Vec, v: Vec, lo: Vec, hi: Vec, horizon: float) -> fl
     return best
 
 
-def min_distance(p: Vec, v: Vec, truth: Truth, rng: Rng, horizon: float) -> float:
-    """Least distance over [0, horizon] between the primary (from p, velocity v) and one
-    true motion of the secondary (its surface for a box, its centre otherwise)."""
+def primary_path(p: Vec, c: iv.Command, dt: float, horizon: float, brake=None) -> List[Tuple[float, float, Vec, Vec]]:
+    """The primary's true path under command c from p: held over the horizon, or, with
+    brake = (accel, speed_min), held one step and then slower by accel·dt a step down to
+    speed_min, heading held (commands are held a step)."""
+    v = np.array(c.velocity())
+    if brake is None:
+        return [(0.0, horizon, p, v)]
+    accel, speed_min = brake
+    d, speed, out, step = direction(c.yaw, c.pitch), c.speed, [], 0
+    while step * dt < horizon:
+        if step > 0:
+            speed = max(speed - accel * dt, speed_min)
+        t0, t1 = step * dt, min((step + 1) * dt, horizon)
+        out.append((t0, t1, p, d * speed))
+        p = p + d * (speed * (t1 - t0))
+        step += 1
+    return out
+
+
+def min_distance(primary, truth: Truth, rng: Rng, horizon: float) -> float:
+    """Least distance over the primary's path (pieces from `primary_path`) and one true
+    motion of the secondary (its surface for a box, its centre otherwise), piece by piece."""
     if truth.kind == "aabb":
         lo, hi = truth.box
-        return min_distance_to_aabb(p, v, lo, hi, horizon)
-    return min(min_distance_linear(p + v * t0 - q0, v - w, t1 - t0) for t0, t1, q0, w in segments_of(truth, rng, horizon))
+        return min(min_distance_to_aabb(p0, v, lo, hi, t1 - t0) for t0, t1, p0, v in primary)
+    best = math.inf
+    for s0, s1, q0, w in segments_of(truth, rng, horizon):
+        for t0, t1, p0, v in primary:
+            a, b = max(t0, s0), min(t1, s1)
+            if a <= b:
+                best = min(best, min_distance_linear(p0 + v * (a - t0) - (q0 + w * (a - s0)), v - w, b - a))
+    return best
