@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md: every standard scenario compared across methods on one seed,
-# plus the 10k-agent swarm's real-time check. Takes about 6 minutes on 2 cores.
+# plus the 10k-agent swarm's real-time check. Takes about 10 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -q -p intervade-cli
@@ -16,19 +16,26 @@ methods=bisect,orca,potential-field,straight
     echo "table. Collisions count contact episodes of pairs involving a controlled agent; a guarantee"
     echo "violation is a contact during a step whose covering command was proved free"
     echo "(\`crates/intervade-sim/docs/cooperative.md\`). ORCA (\`dodgy_3d\`) is clamped to each"
-    echo "vehicle's limits after it chooses. \`sphere\` and \`sphere-limited\` run 200 agents (instead of"
-    echo "812) for 1200 steps; \`swarm-10k\` runs 40 steps."
+    echo "vehicle's limits after it chooses; it runs with RVO2-3D's Sphere parameters (time horizon 10 s,"
+    echo "10 neighbours). \`sphere\` and \`sphere-limited\` run first with 200 agents for 1200 steps (the"
+    echo "README's command), then with the scenario's 812 agents (bisect and ORCA); \`swarm-10k\` runs 40"
+    echo "steps."
     echo
 } > docs/results.md
+# run SCENARIO SECTION [compare options]: one table under the heading SECTION.
 run() {
-    local name=$1; shift
-    "$bin" compare "$name" --methods "$methods" --seed 1 --out "$out/$name" "$@" > /dev/null
-    sed 's/^# Comparison: /## /; s/^scenario:/Scenario:/' "$out/$name/compare.md" >> docs/results.md
+    local name=$1 section=$2; shift 2
+    "$bin" compare "$name" --methods "$methods" --seed 1 --out "$out/$section" "$@" > /dev/null
+    sed "s/^# Comparison: .*/## $section/; s/^scenario:/Scenario:/" "$out/$section/compare.md" >> docs/results.md
     echo >> docs/results.md
 }
-run sphere --agents 200 --steps 1200
-run sphere-limited --agents 200 --steps 1200
-for s in circle-2d crossing obstacles intruders predictable mixed; do run "$s"; done
+run sphere sphere --agents 200 --steps 1200
+run sphere-limited sphere-limited --agents 200 --steps 1200
+methods=bisect,orca
+run sphere "sphere (812 agents)"
+run sphere-limited "sphere-limited (812 agents)"
+methods=bisect,orca,potential-field,straight
+for s in circle-2d crossing obstacles intruders predictable mixed; do run "$s" "$s"; done
 "$bin" simulate swarm-10k --method bisect --seed 1 --steps 40 --out "$out/swarm-10k" > /dev/null
 python3 - "$out/swarm-10k" >> docs/results.md <<'PY'
 import csv, json, sys

@@ -9,9 +9,9 @@ mod common;
 
 use common::problem::{Mix, Problem};
 use common::rng::Rng;
-use common::truth::{min_distance, p3, velocity};
+use common::truth::{min_distance, p3, primary_path};
 use common::{command_in, free_of_boxes, in_free_boxes, wide};
-use intervade::{decide_with, Command, Config, Method, Workspace};
+use intervade::{decide_with, Command, Config, Continuation, Method, Workspace};
 
 const COMMANDS: usize = 200;
 const MOTIONS: usize = 5;
@@ -31,7 +31,8 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
         let mut rng = Rng::new(seed);
         let problem = Problem::random(&mut rng, mix);
         let secondaries = problem.secondaries();
-        let config = Config { dt: problem.dt, horizon: problem.horizon, method, ..Config::default() };
+        let (dt, horizon, continuation) = (problem.dt, problem.horizon, problem.continuation);
+        let config = Config { dt, horizon, continuation, method, ..Config::default() };
         let u = problem.admissible();
         let mut ws = Workspace::<8, 4096>::new();
         let cost = |_: &Command| 0.0;
@@ -46,11 +47,14 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
                 Method::Paving { .. } => in_free_boxes(free, &c),
                 _ => free_of_boxes(results, &c),
             };
-            let (start, v, horizon) = (p3(problem.agent.state.position), velocity(&c), wide(problem.horizon));
+            let (start, horizon) = (p3(problem.agent.state.position), wide(problem.horizon));
+            let l = &problem.agent.limits;
+            let brake = (problem.continuation == Continuation::Brake).then(|| (wide(l.accel_max), wide(l.speed_min)));
+            let path = primary_path(start, &c, wide(problem.dt), horizon, brake);
             let truly_free = problem.truths.iter().all(|(truth, r)| {
                 (0..MOTIONS).all(|_| {
                     let m = truth.sample(&mut rng, horizon);
-                    min_distance(start, v, &m, horizon) >= wide(problem.agent.radius) + wide(*r)
+                    min_distance(&path, &m) >= wide(problem.agent.radius) + wide(*r)
                 })
             });
             t.truly_free += truly_free as usize;

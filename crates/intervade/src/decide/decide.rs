@@ -134,8 +134,11 @@ pub fn decide_with<'s>(
                 // A candidate inside some collision boxes may still be free: the boxes are
                 // hulls. Test it alone against those secondaries, when it would beat the best.
                 for_each_box_candidate(&u, &target, &current, results, config.grid, |c| {
+                    if free_of_boxes(results, &c) {
+                        return;
+                    }
                     let s = score(&problem, &c);
-                    if best.is_some_and(|(b, _)| s >= b) || free_of_boxes(results, &c) {
+                    if best.is_some_and(|(b, _)| s >= b) {
                         return;
                     }
                     let inside = |j: usize| results[j].collision_box.as_ref().is_some_and(|b| !outside(b, &c));

@@ -26,7 +26,9 @@ pub(crate) fn builtin_cost(
     c: &Command,
     clearance: impl FnOnce() -> Real,
 ) -> Real {
-    let v = c.velocity();
+    // One sine and cosine pair per candidate: the direction serves the velocity and the heading.
+    let direction = Vec3::direction(c.yaw, c.pitch);
+    let v = direction * c.speed;
     let to = |w: Vec3| {
         let d = v - w;
         d.dot(d)
@@ -35,7 +37,7 @@ pub(crate) fn builtin_cost(
         Strategy::GoalDirected => {
             // |p|²·|d(c) − p/|p||² = |(|p|·d(c)) − p|²: the heading's miss at the preferred speed.
             let p = ctx.preferred;
-            let d = Vec3::direction(c.yaw, c.pitch) * crate::real::sqrt(p.dot(p));
+            let d = direction * crate::real::sqrt(p.dot(p));
             to(p) + HEADING * (d - p).dot(d - p)
         }
         // Speed first; the goal distance only breaks near-ties.

@@ -48,14 +48,6 @@ pub struct PrimaryMotion {
     pub then: Option<BrakingPath>,
 }
 
-/// The primary's and the secondary's positions over one slice.
-enum Pair {
-    /// The primary holds its command: `p + t·v`, against the secondary's affine form.
-    Held(Affine),
-    /// Both as affine forms (primary first).
-    Both(Affine, Affine),
-}
-
 /// Outcome of one slice.
 enum Slice {
     Free,
@@ -125,20 +117,35 @@ pub fn clearance_motion_secondary(
     best - reach
 }
 
-fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real, node: usize) -> (IBox3, Pair) {
+/// The primary's braking path over the slice, if the slice reaches past its step.
+#[inline]
+fn braking_slice(p: &PrimaryMotion, t0: Real, t1: Real) -> Option<Affine> {
+    p.then.as_ref().filter(|path| t1 > path.hold).map(|path| path.enclose(t0, t1))
+}
+
+/// `X = (P − S) + τ·(V − W)`, `τ ∈ [0, t1 − t0]`, both positions affine (primary `q`).
+fn relative_box_affine(q: &Affine, a: &Affine, t0: Real, t1: Real) -> IBox3 {
+    let tau = Interval::new_unchecked(0.0, up(t1 - t0));
+    (q.base - a.base) + (q.rate - a.rate).mul_interval(tau)
+}
+
+/// Lower bound of `n · X` for two affine forms: `min n·P − max n·S + min(0, τ·(min n·V −
+/// max n·W))`, linear in `τ`.
+fn projection_lower_affine(q: &Affine, a: &Affine, n: Vec3, t0: Real, t1: Real) -> Real {
+    let base = down(q.base.support_min(n) - a.base.support_max(n));
+    let slope = down(q.rate.support_min(n) - a.rate.support_max(n));
+    down(base + down(slope * up(t1 - t0)).min(0.0))
+}
+
+fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real, node: usize) -> (IBox3, Affine) {
     let a = s.enclose_slice(node, t0, t1);
-    if let Some(path) = p.then.as_ref().filter(|path| t1 > path.hold) {
-        let q = path.enclose(t0, t1);
-        let tau = Interval::new_unchecked(0.0, up(t1 - t0));
-        return ((q.base - a.base) + (q.rate - a.rate).mul_interval(tau), Pair::Both(q, a));
-    }
     let tau = up(t1 - t0);
     let x = IBox3::new(
         relative_interval(p.position.x, p.velocity.x, a.base.x, a.rate.x, t0, t1, tau),
         relative_interval(p.position.y, p.velocity.y, a.base.y, a.rate.y, t0, t1, tau),
         relative_interval(p.position.z, p.velocity.z, a.base.z, a.rate.z, t0, t1, tau),
     );
-    (x, Pair::Held(a))
+    (x, a)
 }
 
 /// `{p + t·v − b − τ·w : t ∈ [t0, t1], τ ∈ [0, tau], v, b, w in their intervals}` on one axis.
@@ -169,7 +176,18 @@ fn slice(
     t1: Real,
     node: usize,
 ) -> Slice {
+    if let Some(q) = braking_slice(p, t0, t1) {
+        let a = s.enclose_slice(node, t0, t1);
+        let x = relative_box_affine(&q, &a, t0, t1);
+        return classify(x, reach2_up, reach2_down, |n| projection_lower_affine(&q, &a, n, t0, t1));
+    }
     let (x, a) = relative_box(p, s, t0, t1, node);
+    classify(x, reach2_up, reach2_down, |n| projection_lower(p, &a, n, t0, t1))
+}
+
+/// The slice's outcome from the relative box `x` and a lower bound of `n · X`.
+#[inline(always)]
+fn classify(x: IBox3, reach2_up: Real, reach2_down: Real, lower_along: impl FnOnce(Vec3) -> Real) -> Slice {
     if x.norm2_lower() >= reach2_up {
         return Slice::Free;
     }
@@ -181,7 +199,7 @@ fn slice(
     if n2_up == 0.0 {
         return Slice::Undecided;
     }
-    let lower = projection_lower(p, &a, n, t0, t1);
+    let lower = lower_along(n);
     // |X| >= n·X / |n| >= R  ⇐  n·X >= 0 and (n·X)² >= R²·|n|², all rounded the safe way.
     if lower > 0.0 && down(lower * lower) >= up(reach2_up * n2_up) {
         Slice::Free
@@ -191,16 +209,7 @@ fn slice(
 }
 
 /// Lower bound of `n · X(t)` over the slice (see the module comment).
-fn projection_lower(p: &PrimaryMotion, pair: &Pair, n: Vec3, t0: Real, t1: Real) -> Real {
-    let a = match pair {
-        Pair::Held(a) => a,
-        // n·X >= min n·P − max n·S + min(0, τ·(min n·V − max n·W)): linear in τ.
-        Pair::Both(q, a) => {
-            let base = down(q.base.support_min(n) - a.base.support_max(n));
-            let slope = down(q.rate.support_min(n) - a.rate.support_max(n));
-            return down(base + down(slope * up(t1 - t0)).min(0.0));
-        }
-    };
+fn projection_lower(p: &PrimaryMotion, a: &Affine, n: Vec3, t0: Real, t1: Real) -> Real {
     let np = IBox3::point(p.position).support_min(n);
     let base = down(np - a.base.support_max(n));
     let m_v = Interval::point(p.velocity.support_min(n));
@@ -213,14 +222,25 @@ fn projection_lower(p: &PrimaryMotion, pair: &Pair, n: Vec3, t0: Real, t1: Real)
 
 /// Lower bound of `|X(t)|` over the slice: the better of the box and projection bounds.
 fn slice_distance_lower(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> Real {
+    if let Some(q) = braking_slice(p, t0, t1) {
+        let a = s.enclose(t0, t1);
+        let x = relative_box_affine(&q, &a, t0, t1);
+        return distance_lower(x, |n| projection_lower_affine(&q, &a, n, t0, t1));
+    }
     let (x, a) = relative_box(p, s, t0, t1, usize::MAX);
+    distance_lower(x, |n| projection_lower(p, &a, n, t0, t1))
+}
+
+/// The better of the box bound of `|X|` and the projection bound `lower_along(n) / |n|`.
+#[inline(always)]
+fn distance_lower(x: IBox3, lower_along: impl FnOnce(Vec3) -> Real) -> Real {
     let by_box = crate::real::sqrt(x.norm2_lower()).next_down().max(0.0);
     let n = x.mid();
     let norm = crate::real::sqrt(IBox3::point(n).norm2_upper()).next_up();
     if norm == 0.0 || !norm.is_finite() {
         return by_box;
     }
-    let by_projection = (projection_lower(p, &a, n, t0, t1) / norm).next_down();
+    let by_projection = (lower_along(n) / norm).next_down();
     by_box.max(by_projection)
 }
 
