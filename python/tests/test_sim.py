@@ -165,3 +165,40 @@ def test_simulate_by_name() -> None:
     assert r.scenario == "table1" and r.metrics.steps == 4
     with pytest.raises(TypeError):
         iv.simulate(3)
+
+
+# Twins of crates/intervade-sim/tests/antipodal_swap.rs: dense antipodal swaps, every robot
+# through the centre at once; all arrive, with no collision and no empty free set.
+SWAP = """
+name = "swap"
+[config]
+horizon = {horizon}
+seed = 3
+goal_tolerance = 1.5
+{interval}
+[agents]
+radius = 1.5
+speed_max = 2.0
+{limits}
+[layout]
+kind = "sphere"
+count = 60
+radius = 12.0
+"""
+LIMITED = ("accel_max = 1.0\nyaw_rate_max = 1.0\npitch_rate_max = 0.5\npitch_max = 1.0471975511965976")
+
+
+def check_swap(text: str, steps: int) -> None:
+    m = iv.simulate(iv.Scenario.parse(text, "swap.toml"), steps=steps, record_trajectories=False).metrics
+    assert m.collisions == 0 and m.empty_free_set_steps == 0, m
+    assert m.reached == m.agents == 60, m
+    assert m.min_separation_ratio < 1.1, "the swap must be dense"
+
+
+def test_holonomic_swap_arrives_with_one_step_proofs() -> None:
+    check_swap(SWAP.format(horizon=0.125, interval="", limits="holonomic = true"), 600)
+
+
+def test_limited_swap_arrives_with_braking_proofs() -> None:
+    text = SWAP.format(horizon=2.25, interval='[config.interval]\ncontinuation = "brake"', limits=LIMITED)
+    check_swap(text, 800)

@@ -107,9 +107,10 @@ def problem(draw):
                           lerp(draw(unit), -lim.pitch_max, lim.pitch_max))
     agent = iv.Agent(state, lim, lerp(draw(unit), 0.05, 0.6))
     dt = lerp(draw(unit), 0.05, 0.3)
-    # A third brake after the step, over up to 8 steps (to cover stops within the horizon).
+    # A third brake after the step, over up to 12 steps (to cover stops within the horizon,
+    # and random reaches past their 8 kept steps).
     continuation = "brake" if draw(st.integers(0, 2)) == 0 else "hold"
-    horizon = dt * draw(st.integers(1, 8 if continuation == "brake" else 3))
+    horizon = dt * draw(st.integers(1, 12 if continuation == "brake" else 3))
     truths = draw(st.lists(secondary(dt, horizon), min_size=1, max_size=4))
     return agent, dt, horizon, continuation, truths, draw(st.integers(0, 2**32 - 1))
 

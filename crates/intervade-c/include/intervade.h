@@ -47,7 +47,7 @@
 /**
  * Bytes per secondary of capacity.
  */
-#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 3584
+#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 2048
 
 /**
  * Bytes per paving box of capacity (a free box and a queue slot).

@@ -26,7 +26,7 @@ pub const INTERVADE_WORKSPACE_ALIGN: usize = 16;
 /// Fixed part of `INTERVADE_WORKSPACE_SIZE`: the header and region padding (bytes).
 pub const INTERVADE_WORKSPACE_HEADER_BYTES: usize = 128;
 /// Bytes per secondary of capacity.
-pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 3584;
+pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 2048;
 /// Bytes per paving box of capacity (a free box and a queue slot).
 pub const INTERVADE_WORKSPACE_BYTES_PER_BOX: usize = 96;
 

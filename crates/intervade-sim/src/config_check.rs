@@ -33,13 +33,6 @@ impl SimConfig {
         if self.horizon < self.dt {
             return Err(SimError::new("config.horizon", "must be at least config.dt"));
         }
-        let max_steps = intervade::secondary::MAX_STEPS as f64;
-        if self.method.is_interval() && self.horizon > max_steps * self.dt {
-            // The core keeps at most MAX_STEPS steps of a mover's growth (ORCA has no such limit).
-            let reason =
-                format!("must be at most {max_steps} · config.dt for the interval methods (the core's MAX_STEPS)");
-            return Err(SimError::new("config.horizon", reason));
-        }
         non_negative("config.margin", self.margin)?;
         non_negative("config.noise.position", self.noise.position)?;
         non_negative("config.noise.velocity", self.noise.velocity)?;

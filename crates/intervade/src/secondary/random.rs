@@ -4,6 +4,8 @@
 //! sensed values widened by `(k+1)` steps of their rate limits, so its velocity lies in
 //! the box `W_k = S_k · d(Ψ_k, Γ_k)`. Positions are then `B_k + (t - k dt) W_k`, with
 //! `B_k = [q0] + dt Σ_{j<k} W_j`: sound for any velocity profile inside those bounds.
+//! Beyond [`MAX_STEPS`] steps the last kept step runs to the horizon with the velocity box of
+//! the horizon's last step: the boxes only grow with `k`, so it holds every later one.
 
 use super::Affine;
 use crate::error::{positive, Error};
@@ -11,8 +13,11 @@ use crate::interval::{down, up, IBox3, Interval};
 use crate::model::{validate_interval, Limits, Vec3};
 use crate::real::{floor, fma, Real, FRAC_PI_2};
 
-/// Most steps of growth kept for one horizon (horizon `<= MAX_STEPS · dt`).
-pub const MAX_STEPS: usize = 24;
+/// Steps of growth kept one by one; a longer horizon folds the rest into the last one.
+pub const MAX_STEPS: usize = 8;
+
+/// Most steps a horizon may span (a bound far past any use, that keeps step counts exact).
+const MAX_HORIZON_STEPS: usize = 1 << 20;
 
 /// A sensed state: every quantity may be an interval (bounded sensing error).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,8 +100,7 @@ impl RandomMover {
         crate::model::direction_enclosure(yaw, pitch).mul_interval(speed)
     }
 
-    /// Reachable sets up to `horizon`, into `out` (error if it needs more than [`MAX_STEPS`]
-    /// steps).
+    /// Reachable sets up to `horizon`, into `out`.
     pub fn reach_into(&self, horizon: Real, out: &mut Reach) -> Result<(), Error> {
         let steps = step_count(horizon, self.dt)?;
         let span = Span { dt: self.dt, steps, horizon, speed_max: self.limits.speed_max };
@@ -109,12 +113,13 @@ impl RandomMover {
 /// rounded is `>= horizon`, which may leave a sliver of the horizon past the exact `steps·dt`
 /// (`Reach::fill` covers it).
 pub(crate) fn step_count(horizon: Real, dt: Real) -> Result<usize, Error> {
-    let mut steps = floor(horizon / dt) as usize;
+    let steps = floor(horizon / dt);
+    if !(steps < MAX_HORIZON_STEPS as Real) {
+        return Err(Error::new("horizon", "spans more than 2^20 steps of the secondary's dt"));
+    }
+    let mut steps = steps as usize;
     if (steps as Real) * dt < horizon {
         steps += 1;
-    }
-    if steps > MAX_STEPS {
-        return Err(Error::new("horizon", "spans more than MAX_STEPS (24) steps of the secondary's dt"));
     }
     Ok(steps.max(1))
 }
@@ -145,7 +150,8 @@ impl Reach {
 
     /// Reachable sets from `start` with velocity box `velocity(k)` during step `k`.
     pub(crate) fn fill(&mut self, start: IBox3, span: Span, velocity: impl Fn(usize) -> IBox3) {
-        let Span { dt, steps, horizon, speed_max } = span;
+        let Span { dt, steps: needed, horizon, speed_max } = span;
+        let steps = needed.min(MAX_STEPS);
         (self.steps, self.dt) = (steps, dt);
         self.start[0] = start;
         let step = Interval::point(dt);
@@ -154,6 +160,13 @@ impl Reach {
             if k + 1 < steps {
                 self.start[k + 1] = self.start[k] + self.velocity[k].mul_interval(step);
             }
+        }
+        if needed > steps {
+            // Folded: the last kept step runs to the horizon (and past it, over the rounding
+            // sliver, which lies in step `needed`) with the largest box of the steps it spans.
+            self.velocity[steps - 1] = velocity(needed);
+            self.sliver = 0.0;
+            return;
         }
         // Rounding may leave a sliver `horizon − steps·dt > 0` (exact sign: one rounding) in
         // which the mover is already in step `steps`, its velocity bounded only by its speed

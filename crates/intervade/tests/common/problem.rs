@@ -98,9 +98,10 @@ impl Problem {
         let state = state_within(rng, origin, &l);
         let agent = Agent::new(state, l, uniform(rng, 0.05, 0.6)).unwrap();
         let dt = uniform(rng, 0.05, 0.3);
-        // Braking reaches further: up to 8 steps, to cover stops within the horizon.
+        // Braking reaches further: up to 12 steps, to cover stops within the horizon (and
+        // random reaches past their 8 kept steps, folded into the last).
         let (continuation, steps) = if rng.below(3) == 0 {
-            (Continuation::Brake, 1 + rng.below(8))
+            (Continuation::Brake, 1 + rng.below(12))
         } else {
             (Continuation::Hold, 1 + rng.below(3))
         };
