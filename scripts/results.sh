@@ -18,8 +18,8 @@ methods=bisect,orca,potential-field,straight
     echo "(\`crates/intervade-sim/docs/cooperative.md\`). ORCA (\`dodgy_3d\`) is clamped to each"
     echo "vehicle's limits after it chooses; it runs with RVO2-3D's Sphere parameters (time horizon 10 s,"
     echo "10 neighbours). \`sphere\` and \`sphere-limited\` run first with 200 agents for 1200 steps (the"
-    echo "README's command), then with the scenario's 812 agents (bisect and ORCA); \`swarm-10k\` runs 40"
-    echo "steps."
+    echo "README's command, plus \`paving\`), then with the scenario's 812 agents (bisect and ORCA);"
+    echo "\`swarm-10k\` runs 40 steps."
     echo
 } > docs/results.md
 # run SCENARIO SECTION [compare options]: one table under the heading SECTION.
@@ -29,6 +29,7 @@ run() {
     sed "s/^# Comparison: .*/## $section/; s/^scenario:/Scenario:/" "$out/$section/compare.md" >> docs/results.md
     echo >> docs/results.md
 }
+methods=bisect,paving,orca,potential-field,straight
 run sphere sphere --agents 200 --steps 1200
 run sphere-limited sphere-limited --agents 200 --steps 1200
 methods=bisect,orca

@@ -173,3 +173,34 @@ def test_refinement_only_adds_tests_and_every_continuation_decides() -> None:
                 assert d.proved_free != (d.fallback is not None), "never silently unproved"
                 assert len(d.results) == len(secondaries)
             assert 0 < plain.tests <= refined.tests
+
+
+def test_refinement_finds_the_free_commands_a_split_hull_hides() -> None:
+    """Twin of crates/intervade/tests/refine.rs: a sphere right behind a holonomic robot has
+    a collision set split at yaw ±π, whose hull hides every fast sideways command; with
+    refine the preferred command (sideways, full speed) is proved on its own and taken."""
+    dt = 0.125
+    lim = iv.Limits(0.0, 2.0, 2.0 / dt, 1.01 * math.pi / dt, 0.0, 0.0)
+    robot = iv.Agent(iv.AgentState((0, 0, 0), 0.0), lim, 0.5)
+    behind = np.array([-1.3, 0.0, 0.0])
+    around = [iv.Secondary.sphere(behind, 0.5)]
+    sideways = iv.Command(2.0, math.pi / 2)
+    horizon = 4 * dt
+    target = np.array(sideways.velocity())
+
+    def least_distance(c: iv.Command) -> float:
+        v, p = np.array(c.velocity()), -behind
+        t = min(max(-p.dot(v) / v.dot(v), 0.0), horizon) if v.dot(v) > 0 else 0.0
+        return float(np.linalg.norm(p + v * t))
+
+    def run(refine: bool) -> iv.Decision:
+        cost = lambda c: float(np.sum((np.array(c.velocity()) - target) ** 2))  # noqa: E731
+        return iv.decide(robot, sideways, around, iv.Config(horizon=horizon, refine=refine), cost=cost)
+
+    with_refine, without = run(True), run(False)
+    assert least_distance(sideways) > 1.0
+    assert with_refine.proved_free and without.proved_free
+    assert with_refine.command == sideways
+    assert without.command.speed < 1.0
+    assert with_refine.tests > without.tests
+    assert all(least_distance(d.command) >= 1.0 for d in (with_refine, without))

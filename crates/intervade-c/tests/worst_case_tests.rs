@@ -11,12 +11,14 @@
 //!   whose collision box holds it; `C = 0` without `refine`);
 //! - seed:   `F + n·(1 + 4N)`  (test of `U`, then up to 4 tests per iteration: `[R]`,
 //!   `[L]`, `[LL]`, `[RR]`);
-//! - paving: `F + n + B·n`    (test of `U` per secondary, then each of at most `B` boxes
-//!   against every secondary not proved free on `U`).
+//! - paving: `F + n + B·n + 4n` (test of `U` per secondary, then each of at most `B` boxes
+//!   against every secondary not proved free on `U`, then with `refine` the preferred,
+//!   current and braking commands and braking toward the preferred heading on their own;
+//!   `4n` only with `refine`).
 //!
 //! Candidate scoring (not inclusion tests) is bounded too: at most `C = 3 + 6n + g^k`
 //! candidates for seed and bisect (`g = grid`, `k` = dimensions of `U` that are not points;
-//! bisect with `refine` streams them twice) and `2·B` for paving; each is scored once per
+//! bisect with `refine` streams them twice) and `2·B` for paving (`2·B + 4` with `refine`); each is scored once per
 //! pass (a user cost call, or `n` clearance evaluations of 8 time slices each for the
 //! most-clearance strategy).
 
@@ -62,7 +64,7 @@ fn bound(a: &Agent, config: &Config, n: usize, fast_path: bool) -> usize {
             f + n * (1 + 2 * dims.iter().map(|&d| steps[d]).sum::<usize>()) + n * refined
         }
         Method::Seed { steps } => f + n * (1 + 4 * dims.iter().map(|&d| steps[d]).sum::<usize>()),
-        Method::Paving { max_boxes, .. } => f + n + max_boxes * n,
+        Method::Paving { max_boxes, .. } => f + n + max_boxes * n + if config.refine { 4 * n } else { 0 },
     }
 }
 
@@ -101,9 +103,14 @@ fn the_bound_is_reached_by_secondaries_undecided_everywhere() {
                 if n == 1 {
                     assert_eq!(got, bound(&a, &config, n, true), "n = 1 reaches the full bound");
                 }
-                // Refinement: every candidate lies in every box and stops at the first test.
+                // Refinement: every bisect candidate lies in every box, no paving box holds the
+                // four commands paving refines; each stops at its first test.
                 let refined = Config { refine: true, ..config };
-                let extra = if matches!(method, Method::Bisect { .. }) { candidates(&a, &config, n) } else { 0 };
+                let extra = match method {
+                    Method::Bisect { .. } => candidates(&a, &config, n),
+                    Method::Paving { .. } => 4,
+                    Method::Seed { .. } => 0,
+                };
                 let got_refined = tests_of(&a, &around, &refined);
                 assert_eq!(got_refined, got + extra, "{method:?}, n = {n}, refined");
                 assert!(got_refined <= bound(&a, &refined, n, true));
@@ -212,7 +219,7 @@ fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
         let d = decide_with(&a, &preferred, &around, &config, ws.buffers(), Some(&cost)).unwrap();
         assert!(d.tests <= bound(&a, &config, n, false), "case {case}: with a cost");
         let candidates = match config.method {
-            Method::Paving { max_boxes, .. } => 2 * max_boxes,
+            Method::Paving { max_boxes, .. } => 2 * max_boxes + if config.refine { 4 } else { 0 },
             Method::Bisect { .. } if config.refine => 2 * candidates(&a, &config, n),
             _ => candidates(&a, &config, n),
         };

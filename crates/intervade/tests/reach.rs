@@ -38,8 +38,8 @@ fn reachable_sets_hold_extreme_motions_past_the_kept_steps() {
     let (mut checked, mut folded) = (0, 0);
     for _ in 0..400 {
         let speed_max = rng.range(0.5, 3.0);
-        let limits = Limits::new(0.0, speed_max, rng.range(0.2, 4.0), rng.range(0.1, 3.0), rng.range(0.0, 1.0), 1.2)
-            .unwrap();
+        let limits =
+            Limits::new(0.0, speed_max, rng.range(0.2, 4.0), rng.range(0.1, 3.0), rng.range(0.0, 1.0), 1.2).unwrap();
         let dt = rng.range(0.05, 0.3);
         let state = AgentState::new(Vec3::ZERO, rng.range(0.0, speed_max), rng.range(-3.0, 3.0), 0.0).unwrap();
         let mover = RandomMover { state: SensedState::exact(&state), limits, dt };

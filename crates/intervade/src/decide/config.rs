@@ -92,9 +92,12 @@ pub struct Config {
     pub time: TimeBisection,
     /// Candidates per dimension of the grid over `U` (seed and bisect).
     pub grid: usize,
-    /// Bisect: test a candidate that lies inside collision boxes on its own against those
-    /// secondaries (the boxes are hulls, so it may still be free). Costs at most one test
-    /// per candidate and secondary; off, the free set is `U` minus the boxes.
+    /// Test candidates on their own where the method's sets hide them. Bisect: a candidate
+    /// inside collision boxes, against those secondaries (the boxes are hulls, so it may
+    /// still be free); off, the free set is `U` minus the boxes. Paving: the preferred, the
+    /// current and the braking command, and braking while turning toward the preferred
+    /// heading, when no free box holds them (braking lies on an edge of `U`, in boxes that
+    /// stay undecided). At most one test per candidate and secondary.
     pub refine: bool,
 }
 

@@ -156,7 +156,24 @@ pub fn decide_with<'s>(
             let counts = pave(&u, eps, max_boxes, buffers.stack, buffers.free, |b| problem.test_all(b, active));
             decision.free_boxes = counts.free;
             decision.paving = Some(counts);
-            for_each_paving_candidate(&buffers.free[..counts.free], &target, |c| consider(&problem, c));
+            let free = &buffers.free[..counts.free];
+            for_each_paving_candidate(free, &target, |c| consider(&problem, c));
+            if config.refine {
+                // The commands a protocol relies on may lie in undecided boxes (braking sits
+                // on an edge of U): test them on their own, when they would beat the best.
+                // Braking while turning toward the target gets a stopped vehicle unstuck.
+                let brake = Command::new(u.speed.lo, current.yaw, current.pitch);
+                let turn = Command::new(u.speed.lo, target.yaw, target.pitch);
+                for c in [target, current, brake, turn] {
+                    let s = score(&problem, &c);
+                    if free.iter().any(|b| b.contains(&c)) || best.is_some_and(|(b, _)| s >= b) {
+                        continue;
+                    }
+                    if problem.free_of(&CommandBox::point(c), active) {
+                        best = Some((s, c));
+                    }
+                }
+            }
         }
     }
     decision.tests = problem.tests;
