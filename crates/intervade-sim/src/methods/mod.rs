@@ -59,16 +59,14 @@ impl Context<'_> {
     }
 
     /// The velocity toward agent `i`'s goal: at most its top speed, arriving within a step,
-    /// and slow enough near the goal that its turning circle (diameter `2·speed/turn rate`)
+    /// and slow enough near the goal that its turning circle (diameter `2·speed/yaw rate`)
     /// fits within the distance left: else a vehicle that cannot turn on the spot circles
     /// its goal forever.
     pub(crate) fn preferred(&self, i: usize) -> Command {
         let a = &self.agents[i];
         let goal = a.goal.unwrap_or(a.state.position);
-        let l = &a.limits;
-        let turn = if l.pitch_rate_max > 0.0 { l.yaw_rate_max.min(l.pitch_rate_max) } else { l.yaw_rate_max };
-        let circling = turn * (goal - a.state.position).norm() / 2.0;
-        Command::toward(a.state.position, goal, l.speed_max.min(circling), self.config.dt)
+        let circling = a.limits.yaw_rate_max * (goal - a.state.position).norm() / 2.0;
+        Command::toward(a.state.position, goal, a.limits.speed_max.min(circling), self.config.dt)
     }
 
     /// The core's view of agent `i`.
