@@ -134,6 +134,11 @@ void crossing() {
   config_a.method = INTERVADE_METHOD_PAVING;
   config_a.paving_max_boxes = kBoxes;
   config_a.paving_eps = 0.05;
+  // A's choices come from the paving's free boxes alone (the boxes are checked below). With
+  // refinement A takes other proved-free commands, and this scene then leaves B waiting in
+  // the fallback where the random intruder drifts into it: nothing is provable that close
+  // to a random mover, and the fallback carries no proof.
+  config_a.refine = false;
   intervade_config config_b = config_a;
   config_b.method = INTERVADE_METHOD_BISECT;
   const double dt = config_a.dt;
