@@ -114,7 +114,7 @@ impl RandomMover {
 /// (`Reach::fill` covers it).
 pub(crate) fn step_count(horizon: Real, dt: Real) -> Result<usize, Error> {
     let steps = floor(horizon / dt);
-    if !(steps < MAX_HORIZON_STEPS as Real) {
+    if steps.is_nan() || steps >= MAX_HORIZON_STEPS as Real {
         return Err(Error::new("horizon", "spans more than 2^20 steps of the secondary's dt"));
     }
     let mut steps = steps as usize;
