@@ -24,8 +24,8 @@
 
 use intervade_core::secondary::ConstantVelocity;
 use intervade_core::{
-    decide, decide_with, Agent, AgentState, Command, Config, IBox3, Limits, Method, Motion, Secondary, Strategy, Vec3,
-    Workspace,
+    decide, decide_with, Agent, AgentState, Command, Config, Continuation, IBox3, Limits, Method, Motion, Secondary,
+    Strategy, Vec3, Workspace,
 };
 use std::cell::Cell;
 
@@ -200,6 +200,7 @@ fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
             strategy: strategies[rng.below(4)],
             horizon: DT * (1 + rng.below(4)) as f64,
             refine: rng.below(2) == 0,
+            continuation: if rng.below(2) == 0 { Continuation::Hold } else { Continuation::Brake },
             ..Config::default()
         };
         let preferred = Command::new(rng.range(0.0, 2.0), rng.range(-1.0, 1.0), rng.range(-0.3, 0.3));
