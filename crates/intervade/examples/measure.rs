@@ -9,9 +9,9 @@ mod common;
 
 use common::problem::{Mix, Problem};
 use common::rng::Rng;
-use common::truth::{min_distance, p3, primary_path};
+use common::truth::min_distance;
 use common::{command_in, free_of_boxes, in_free_boxes, wide};
-use intervade::{decide_with, Command, Config, Continuation, Method, Workspace};
+use intervade::{decide_with, Command, Config, Method, Workspace};
 
 const COMMANDS: usize = 200;
 const MOTIONS: usize = 5;
@@ -47,10 +47,7 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
                 Method::Paving { .. } => in_free_boxes(free, &c),
                 _ => free_of_boxes(results, &c),
             };
-            let (start, horizon) = (p3(problem.agent.state.position), wide(problem.horizon));
-            let l = &problem.agent.limits;
-            let brake = (problem.continuation == Continuation::Brake).then(|| (wide(l.accel_max), wide(l.speed_min)));
-            let path = primary_path(start, &c, wide(problem.dt), horizon, brake);
+            let (path, horizon) = (problem.primary_path(&c), wide(problem.horizon));
             let truly_free = problem.truths.iter().all(|(truth, r)| {
                 (0..MOTIONS).all(|_| {
                     let m = truth.sample(&mut rng, horizon);

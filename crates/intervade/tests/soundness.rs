@@ -13,9 +13,9 @@ mod common;
 
 use common::problem::{Mix, Problem};
 use common::rng::Rng;
-use common::truth::{min_distance, p3, primary_path};
+use common::truth::min_distance;
 use common::{command_in, free_of_boxes, in_free_boxes, wide};
-use intervade::{decide, decide_with, Command, Config, Continuation, Method, Workspace};
+use intervade::{decide, decide_with, Command, Config, Method, Workspace};
 use proptest::prelude::*;
 use proptest::test_runner::{Config as RunnerConfig, RngAlgorithm, TestRng, TestRunner};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -78,11 +78,7 @@ fn check(seed: u64, method: Method, far: f64) -> Result<Checked, TestCaseError> 
             continue;
         }
         let by_refinement = matches!(method, Method::Bisect { .. }) && !free_of_boxes(results, &c);
-        // The checker's f64 view of the same numbers (exact conversions).
-        let (start, horizon) = (p3(problem.agent.state.position), wide(problem.horizon));
-        let l = &problem.agent.limits;
-        let brake = (problem.continuation == Continuation::Brake).then(|| (wide(l.accel_max), wide(l.speed_min)));
-        let path = primary_path(start, &c, wide(problem.dt), horizon, brake);
+        let (path, horizon) = (problem.primary_path(&c), wide(problem.horizon));
         for (truth, radius) in &problem.truths {
             for _ in 0..MOTIONS_PER_COMMAND {
                 let motion = truth.sample(&mut rng, horizon);

@@ -39,10 +39,11 @@ pub(crate) fn decide(
     assume_yield: bool,
 ) -> Result<(Command, bool, bool), SimError> {
     let near = &ctx.near[i];
-    let mut secondaries: Vec<Secondary> = Vec::with_capacity(near.interacting.len() + near.obstacles.len());
-    for &j in near.interacting.iter().chain(&near.obstacles) {
-        secondaries.push(secondary(ctx, i, j, shared, assume_yield, ctx.config.interval.buffer)?);
-    }
+    let with_buffer = |buffer: f64| -> Result<Vec<Secondary>, SimError> {
+        let ids = near.interacting.iter().chain(&near.obstacles);
+        ids.map(|&j| secondary(ctx, i, j, shared, assume_yield, buffer)).collect()
+    };
+    let secondaries = with_buffer(ctx.config.interval.buffer)?;
     let n = secondaries.len();
     let boxes = if ctx.config.method == MethodKind::Paving { ctx.config.interval.max_boxes } else { 0 };
     let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
@@ -68,10 +69,7 @@ pub(crate) fn decide(
     let mut d = intervade::decide_with(&agent, &preferred, &secondaries, &config, buffers, cost)
         .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;
     if d.fallback.is_some() && ctx.config.interval.buffer > 0.0 {
-        secondaries.clear();
-        for &j in near.interacting.iter().chain(&near.obstacles) {
-            secondaries.push(secondary(ctx, i, j, shared, assume_yield, 0.0)?);
-        }
+        let secondaries = with_buffer(0.0)?;
         let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
         d = intervade::decide_with(&agent, &preferred, &secondaries, &config, buffers, cost)
             .map_err(|e| SimError::core(&format!("agents[{i}].decision"), e))?;

@@ -5,6 +5,13 @@ use crate::interval::Interval;
 use crate::model::{Command, CommandBox, DIMS};
 use crate::real::Real;
 
+/// Braking: the least speed of `U` on the current heading (the command a cooperative
+/// protocol keeps open, and `Fallback::Brake`).
+#[inline]
+pub(crate) fn braking(u: &CommandBox, current: &Command) -> Command {
+    Command::new(u.speed.lo, current.yaw, current.pitch)
+}
+
 /// Whether `c` lies strictly outside the closed box `j` (then it is in a free slab).
 #[inline]
 pub(crate) fn outside(j: &CommandBox, c: &Command) -> bool {
@@ -31,7 +38,7 @@ pub(crate) fn for_each_box_candidate(
 ) {
     f(*target);
     f(*current);
-    f(Command::new(u.speed.lo, current.yaw, current.pitch));
+    f(braking(u, current));
     for j in results.iter().filter_map(|r| r.collision_box.as_ref()) {
         if outside(j, target) {
             continue;

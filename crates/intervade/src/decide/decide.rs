@@ -1,6 +1,6 @@
 //! The façade: one primary, its secondaries, a configuration → one command (DESIGN §5).
 
-use super::candidates::{for_each_box_candidate, for_each_paving_candidate, free_of_boxes, outside};
+use super::candidates::{braking, for_each_box_candidate, for_each_paving_candidate, free_of_boxes, outside};
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
@@ -162,7 +162,7 @@ pub fn decide_with<'s>(
                 // The commands a protocol relies on may lie in undecided boxes (braking sits
                 // on an edge of U): test them on their own, when they would beat the best.
                 // Braking while turning toward the target gets a stopped vehicle unstuck.
-                let brake = Command::new(u.speed.lo, current.yaw, current.pitch);
+                let brake = braking(&u, &current);
                 let turn = Command::new(u.speed.lo, target.yaw, target.pitch);
                 for c in [target, current, brake, turn] {
                     let s = score(&problem, &c);
@@ -184,7 +184,7 @@ pub fn decide_with<'s>(
     }
     decision.fallback = Some(config.fallback);
     decision.command = match config.fallback {
-        Fallback::Brake => Command::new(u.speed.lo, current.yaw, current.pitch),
+        Fallback::Brake => braking(&u, &current),
         Fallback::MaxClearance => most_clear(&problem, &u, &target, &current, config.grid),
     };
     Ok(decision)
@@ -195,7 +195,7 @@ const FALLBACK_GRID: usize = 3;
 
 /// The candidate of greatest clearance lower bound (the fallback).
 fn most_clear(problem: &Problem, u: &CommandBox, target: &Command, current: &Command, grid: usize) -> Command {
-    let mut best = (Real::NEG_INFINITY, Command::new(u.speed.lo, current.yaw, current.pitch));
+    let mut best = (Real::NEG_INFINITY, braking(u, current));
     for_each_box_candidate(u, target, current, &[], grid.min(FALLBACK_GRID), |c| {
         let clearance = problem.clearance(&c, best.0);
         if clearance > best.0 {

@@ -3,7 +3,7 @@
 use super::{Config, Continuation};
 use crate::inclusion::{clearance_motion_secondary, test_motion_secondary, PrimaryMotion, TimeBisection};
 use crate::interval::{IBox3, Inclusion, Interval};
-use crate::model::{direction_enclosure, Agent, BrakingPath, Command, CommandBox, Vec3};
+use crate::model::{direction_enclosure, Agent, BrakingPath, Command, CommandBox, Limits, Vec3};
 use crate::real::Real;
 use crate::secondary::Prepared;
 
@@ -14,12 +14,15 @@ const CLEARANCE_SLICES: usize = 4;
 /// the tests of a decision check.
 pub fn primary_motion(agent: &Agent, b: &CommandBox, config: &Config) -> PrimaryMotion {
     let direction = direction_enclosure(b.yaw, b.pitch);
-    let then = (config.continuation == Continuation::Brake).then(|| braking_path(agent, b, direction, config.dt));
-    PrimaryMotion { position: agent.state.position, velocity: direction.mul_interval(b.speed), then }
+    let p = agent.state.position;
+    let then =
+        (config.continuation == Continuation::Brake).then(|| braking_path(p, &agent.limits, b, direction, config.dt));
+    PrimaryMotion { position: p, velocity: direction.mul_interval(b.speed), then }
 }
 
-fn braking_path(agent: &Agent, b: &CommandBox, direction: IBox3, hold: Real) -> BrakingPath {
-    let (start, l) = (IBox3::point(agent.state.position), &agent.limits);
+/// The braking path from `p` of box `b` (heading `direction`), held `hold` then braking.
+fn braking_path(p: Vec3, l: &Limits, b: &CommandBox, direction: IBox3, hold: Real) -> BrakingPath {
+    let start = IBox3::point(p);
     BrakingPath { start, direction, speed: b.speed, hold, accel: l.accel_max, speed_min: l.speed_min }
 }
 
@@ -30,8 +33,8 @@ pub(crate) struct Problem<'a, 's> {
     margin: Real,
     horizon: Real,
     time: TimeBisection,
-    /// The agent and its step, when it brakes after the step (`Continuation::Brake`).
-    braking: Option<(Agent, Real)>,
+    /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`).
+    braking: Option<(Real, Limits)>,
     pub(crate) secondaries: &'a [Option<Prepared<'s>>],
     pub(crate) tests: usize,
     /// Direction enclosure of the last (yaw, pitch) pair: bisection along speed reuses it.
@@ -46,7 +49,7 @@ impl<'a, 's> Problem<'a, 's> {
             margin: config.margin,
             horizon: config.horizon,
             time: config.time,
-            braking: (config.continuation == Continuation::Brake).then_some((*agent, config.dt)),
+            braking: (config.continuation == Continuation::Brake).then_some((config.dt, agent.limits)),
             secondaries,
             tests: 0,
             direction: None,
@@ -76,7 +79,7 @@ impl<'a, 's> Problem<'a, 's> {
 
     /// The braking path of box `b` (heading `direction`), under `Continuation::Brake`.
     fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
-        self.braking.map(|(agent, hold)| braking_path(&agent, b, direction, hold))
+        self.braking.map(|(hold, limits)| braking_path(self.position, &limits, b, direction, hold))
     }
 
     /// The inclusion test of box `b` against secondary `j`.

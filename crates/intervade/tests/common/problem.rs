@@ -5,6 +5,7 @@
 //! core sees and the one the checker reads back are the same numbers.
 
 use super::rng::Rng;
+use super::truth::{p3, primary_path, Segment};
 use super::{real, wide};
 use intervade::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
 use intervade::{
@@ -117,6 +118,14 @@ impl Problem {
 
     pub fn admissible(&self) -> CommandBox {
         self.agent.admissible(self.dt).unwrap()
+    }
+
+    /// The primary's true path under `c` over the horizon, with the problem's continuation
+    /// (the checker's f64 view of the same numbers: exact conversions).
+    pub fn primary_path(&self, c: &Command) -> Vec<Segment> {
+        let l = &self.agent.limits;
+        let brake = (self.continuation == Continuation::Brake).then(|| (wide(l.accel_max), wide(l.speed_min)));
+        primary_path(p3(self.agent.state.position), c, wide(self.dt), wide(self.horizon), brake)
     }
 }
 
