@@ -779,7 +779,7 @@ class StepReport:
         """Wall time of the step (s)."""
 
 class Metrics:
-    """Summary of a run (DESIGN §7); `to_dict()` gives the simulator's JSON form."""
+    """Summary of a run (docs/design.md §7); `to_dict()` gives the simulator's JSON form."""
 
     @property
     def method(self) -> str:

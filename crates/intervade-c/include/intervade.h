@@ -130,7 +130,7 @@ typedef uint32_t intervade_fallback;
 #endif // __cplusplus
 
 /**
- * Three-valued result of an inclusion test (DESIGN §3), numbered as the report writes it.
+ * Three-valued result of an inclusion test (docs/design.md §3), numbered as the report writes it.
  */
 enum intervade_inclusion
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -200,7 +200,7 @@ typedef uint32_t intervade_secondary_kind;
 #endif // __cplusplus
 
 /**
- * How the collision sets are computed (DESIGN §5).
+ * How the collision sets are computed (docs/design.md §5).
  */
 enum intervade_method
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -853,7 +853,7 @@ extern "C" {
 #endif // __cplusplus
 
 /**
- * The admissible command box `U` of `agent` over one step `dt` (DESIGN §2):
+ * The admissible command box `U` of `agent` over one step `dt` (docs/design.md §2):
  * `[s ± a_max dt] ∩ [s_min, s_max] × [yaw ± w_yaw dt] × [pitch ± w_pitch dt] ∩ [±pitch_max]`.
  */
 intervade_status intervade_admissible(const struct intervade_agent *agent,
@@ -941,7 +941,7 @@ intervade_status intervade_test_sector_sector(const struct intervade_sector *pri
                                               struct intervade_error *error);
 
 /**
- * The sound interval test (DESIGN §3) of the commands `box` of `agent` against one
+ * The sound interval test (docs/design.md §3) of the commands `box` of `agent` against one
  * secondary over `[0, config.horizon]`, with `config.margin`, `config.max_slices` and
  * `config.continuation` (the agent holds the command, or brakes after `config.dt`, as in
  * `intervade_decide`): `INTERVADE_INCLUSION_FREE` is a proof that no command of the box

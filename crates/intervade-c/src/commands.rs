@@ -6,7 +6,7 @@ use crate::model::{intervade_agent, intervade_command, intervade_command_box, in
 use crate::status::intervade_status;
 use intervade_core::{Agent, Command, Vec3};
 
-/// The admissible command box `U` of `agent` over one step `dt` (DESIGN §2):
+/// The admissible command box `U` of `agent` over one step `dt` (docs/design.md §2):
 /// `[s ± a_max dt] ∩ [s_min, s_max] × [yaw ± w_yaw dt] × [pitch ± w_pitch dt] ∩ [±pitch_max]`.
 #[no_mangle]
 pub extern "C" fn intervade_admissible(

@@ -5,7 +5,7 @@ use crate::status::intervade_status;
 use intervade_core::inclusion::TimeBisection;
 use intervade_core::{Config, Continuation, Fallback, Method, Strategy};
 
-/// How the collision sets are computed (DESIGN §5).
+/// How the collision sets are computed (docs/design.md §5).
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum intervade_method {

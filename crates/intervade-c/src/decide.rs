@@ -1,4 +1,4 @@
-//! `intervade_decide`: one primary, its secondaries, a config → one command (DESIGN §5).
+//! `intervade_decide`: one primary, its secondaries, a config → one command (docs/design.md §5).
 
 use crate::config::intervade_config;
 use crate::decision::intervade_decision;

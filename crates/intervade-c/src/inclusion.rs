@@ -11,7 +11,7 @@ use intervade_core::decide::primary_motion;
 use intervade_core::inclusion::{test_motion_secondary, test_sector_sector};
 use intervade_core::{Agent, CommandBox, Inclusion};
 
-/// Three-valued result of an inclusion test (DESIGN §3), numbered as the report writes it.
+/// Three-valued result of an inclusion test (docs/design.md §3), numbered as the report writes it.
 #[repr(i32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum intervade_inclusion {
@@ -64,7 +64,7 @@ pub extern "C" fn intervade_test_sector_sector(
     })
 }
 
-/// The sound interval test (DESIGN §3) of the commands `box` of `agent` against one
+/// The sound interval test (docs/design.md §3) of the commands `box` of `agent` against one
 /// secondary over `[0, config.horizon]`, with `config.margin`, `config.max_slices` and
 /// `config.continuation` (the agent holds the command, or brakes after `config.dt`, as in
 /// `intervade_decide`): `INTERVADE_INCLUSION_FREE` is a proof that no command of the box

@@ -1,4 +1,4 @@
-//! Plain C structs of the model (DESIGN §2) and their conversions to the core's types.
+//! Plain C structs of the model (docs/design.md §2) and their conversions to the core's types.
 //!
 //! Conversions copy fields only; the core validates (and the error names the field).
 

@@ -1,4 +1,4 @@
-//! Secondary descriptions for every type of DESIGN §4, and their conversion to the core.
+//! Secondary descriptions for every type of docs/design.md §4, and their conversion to the core.
 //!
 //! One tagged struct, `intervade_secondary`: `kind` says which member of the union `data`
 //! is set; `radius` is the secondary's radius (added to the primary's).

@@ -7,7 +7,7 @@ fn opt(x: Option<f64>, digits: usize) -> String {
     x.map_or_else(|| "-".to_string(), |v| format!("{v:.digits$}"))
 }
 
-/// Columns: the metrics of DESIGN §7, µs per agent-step last.
+/// Columns: the metrics of docs/design.md §7, µs per agent-step last.
 pub fn metrics_table(rows: &[Metrics]) -> TextTable {
     let mut t = TextTable::new([
         "method",

@@ -450,7 +450,7 @@ impl PyStepReport {
     }
 }
 
-/// Summary of a run (DESIGN §7); `to_dict()` gives the simulator's JSON form.
+/// Summary of a run (docs/design.md §7); `to_dict()` gives the simulator's JSON form.
 #[pyclass(name = "Metrics", module = "intervade", frozen)]
 #[derive(Clone)]
 pub struct PyMetrics {

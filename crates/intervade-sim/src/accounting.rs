@@ -1,4 +1,4 @@
-//! Continuous-time collision accounting per step (DESIGN §7) and the run's summary.
+//! Continuous-time collision accounting per step (docs/design.md §7) and the run's summary.
 //!
 //! During a step every agent moves from `p` to `p + v·dt`. For each pair with a cooperative
 //! agent whose paths can come within reach, the least distance over the step is exact:

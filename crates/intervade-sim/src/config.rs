@@ -71,7 +71,7 @@ impl FromStr for MethodKind {
     }
 }
 
-/// Bounded sensing errors (DESIGN §4): what each agent knows of the others.
+/// Bounded sensing errors (docs/design.md §4): what each agent knows of the others.
 ///
 /// The measured value is the true one plus uniform noise in `[-bound, bound]` on each axis;
 /// the core is given `measured ± bound`, which contains the true value (sound).

@@ -1,7 +1,7 @@
 //! # intervade-sim
 //!
 //! A simulator of groups of 3D robots for comparing intervade's interval methods with ORCA,
-//! a potential field and straight-to-goal (DESIGN §7), in the style of RVO2's façade:
+//! a potential field and straight-to-goal (docs/design.md §7), in the style of RVO2's façade:
 //!
 //! ```
 //! use intervade_sim::{holonomic, AgentSpec, MethodKind, SimConfig, Simulation};
@@ -29,7 +29,7 @@
 //! - [`Scenario`]: `load(name_or_path)`, `parse(file, text)`, `BUILTIN` names,
 //!   `simulation()`; errors are [`ScenarioError`] (`file: field: reason`).
 //!
-//! Model (DESIGN §2, §7): every agent holds its command's velocity in a straight line for `dt`.
+//! Model (docs/design.md §2, §7): every agent holds its command's velocity in a straight line for `dt`.
 //! Collisions are checked in continuous time per step ([`geometry`]). Everything is
 //! deterministic for a given seed whatever the thread count: random streams are keyed by
 //! (seed, agent, step), parallel results are collected in agent order. ORCA's velocity is

@@ -1,4 +1,4 @@
-//! What a run reports (DESIGN §7): the summary, per-step series and decision timings.
+//! What a run reports (docs/design.md §7): the summary, per-step series and decision timings.
 
 use serde::{Deserialize, Serialize};
 

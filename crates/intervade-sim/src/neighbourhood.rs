@@ -1,4 +1,4 @@
-//! Broad phase of the decisions (DESIGN §6): who can matter to a cooperative agent within
+//! Broad phase of the decisions (docs/design.md §6): who can matter to a cooperative agent within
 //! the horizon. A mover j is a neighbour of i when their distance is at most
 //! `rho_i + rho_j + margin + (s_i + s_j)·H` plus the sensing bounds (position noise, the
 //! motion over a delay, velocity noise over H): beyond it the core would prove it free anyway.

@@ -1,4 +1,4 @@
-//! Bounded sensing (DESIGN §4): measured = true + uniform noise within the bound on each
+//! Bounded sensing (docs/design.md §4): measured = true + uniform noise within the bound on each
 //! axis, given to the core as `measured ± bound` (which contains the true value), widened
 //! by what the target's limits allow over the measurement's age when there is a delay.
 

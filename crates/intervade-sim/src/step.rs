@@ -1,4 +1,4 @@
-//! One step (DESIGN §7): every agent senses, decides, and all move in straight lines.
+//! One step (docs/design.md §7): every agent senses, decides, and all move in straight lines.
 
 use crate::accounting::check_step;
 use crate::config::SimConfig;

@@ -186,7 +186,7 @@ impl Default for MethodInput {
     }
 }
 
-/// The three collision-set methods (DESIGN §5).
+/// The three collision-set methods (docs/design.md §5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MethodKind {

@@ -5,7 +5,7 @@ use super::schema::{CommandInput, LimitsInput};
 use crate::input::{Scalar, Vec3Input};
 use serde::{Deserialize, Serialize};
 
-/// The secondary types of the report (DESIGN §4).
+/// The secondary types of the report (docs/design.md §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SecondaryKind {

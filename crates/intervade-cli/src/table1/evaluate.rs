@@ -38,7 +38,7 @@ pub fn evaluate(case: &Case) -> Evaluated {
 /// The sound interval test on the same sectors read as motions: each agent holds some
 /// command of its sector's box (speed = range / `STEP`) over `[0, STEP]`, radii 0.
 /// It answers a different question from the geometric test (any time of the step, not
-/// end positions only), so its `0` and `[0,1]` differ from the report's (DESIGN §3).
+/// end positions only), so its `0` and `[0,1]` differ from the report's (docs/design.md §3).
 pub fn interval_verdict(primary: &Sector, secondary: &Sector) -> Result<Inclusion, intervade::Error> {
     let velocities =
         |s: &Sector| CommandBox::new(s.range.scale(1.0 / STEP), s.yaw, s.pitch).map(|b| b.velocity_enclosure());

@@ -77,7 +77,7 @@ pub fn run(json: bool) -> CliResult<()> {
     print!("{}", table.render());
     println!("report: the seed report's value; geometric: intervade::inclusion::test_sector_sector;");
     println!("interval: the sound test on the same sectors as motions over [0, 1 s], radii 0 (its 0 means");
-    println!("every command collides, so it differs from the report's 0 = containment; DESIGN §3).");
+    println!("every command collides, so it differs from the report's 0 = containment; docs/design.md §3).");
     match failure {
         Some(f) => Err(CliError::failure(f)),
         None => Ok(()),

@@ -1,4 +1,4 @@
-//! Exact continuous-time distances for collision accounting (DESIGN §7): two points moving in
+//! Exact continuous-time distances for collision accounting (docs/design.md §7): two points moving in
 //! straight lines (the core's `min_distance_linear`), and a segment against a box.
 
 mod segment_box;

@@ -1,4 +1,4 @@
-//! What agent `i` gives the core about each neighbour (DESIGN §4): cooperative neighbours as
+//! What agent `i` gives the core about each neighbour (docs/design.md §4): cooperative neighbours as
 //! `Cooperative` (with the shared command once decided), random ones as `Random`, predictable
 //! ones as `ConstantVelocity` / `Waypoints`, obstacles as `Static`; all from sensed boxes.
 

@@ -1,4 +1,4 @@
-//! A sound per-dimension bisection (DESIGN §5, `bisect`).
+//! A sound per-dimension bisection (docs/design.md §5, `bisect`).
 //!
 //! Invariant, per dimension `i`: every command of the current box with `c_i < a` (or
 //! `c_i > b`) is proved free. Dimensions are shrunk in turn, each within the box the

@@ -1,4 +1,4 @@
-//! Collision sets and free sets: `seed`, `bisect` and `paving` (DESIGN §5).
+//! Collision sets and free sets: `seed`, `bisect` and `paving` (docs/design.md §5).
 
 mod bisect;
 mod paving;

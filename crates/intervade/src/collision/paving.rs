@@ -1,4 +1,4 @@
-//! SIVIA paving of the admissible box (Jaulin & Walter; DESIGN §5, `paving`).
+//! SIVIA paving of the admissible box (Jaulin & Walter; docs/design.md §5, `paving`).
 //!
 //! Boxes are tested against every secondary at once: proved free boxes are kept (their
 //! union is the inner approximation of the free set), boxes where a collision is certain

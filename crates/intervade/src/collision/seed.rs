@@ -1,4 +1,4 @@
-//! Algorithm 1 of the seed report, as written (DESIGN §5, `docs/seed-algorithm.md`).
+//! Algorithm 1 of the seed report, as written (docs/design.md §5, `docs/seed-algorithm.md`).
 //!
 //! Per dimension, `[L]` and `[R]` track the lowest and highest parts of the collision set
 //! by bisection; the result is `J = [lo(L), hi(R)]` per dimension. Line 20 of the report

@@ -5,7 +5,7 @@ use crate::inclusion::{TimeBisection, MAX_SLICES};
 use crate::model::DIMS;
 use crate::real::Real;
 
-/// How the collision sets are computed (DESIGN §5).
+/// How the collision sets are computed (docs/design.md §5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case", tag = "kind"))]
@@ -29,7 +29,7 @@ pub enum Method {
     },
 }
 
-/// Which proved-free command to pick (DESIGN §5, the report's objective 2).
+/// Which proved-free command to pick (docs/design.md §5, the report's objective 2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]

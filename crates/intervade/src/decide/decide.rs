@@ -1,4 +1,4 @@
-//! The façade: one primary, its secondaries, a configuration → one command (DESIGN §5).
+//! The façade: one primary, its secondaries, a configuration → one command (docs/design.md §5).
 
 use super::candidates::{braking, for_each_box_candidate, for_each_paving_candidate, free_of_boxes, outside};
 use super::problem::Problem;

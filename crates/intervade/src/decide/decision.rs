@@ -1,4 +1,4 @@
-//! What a decision returns: plain data, serialisable (DESIGN §5).
+//! What a decision returns: plain data, serialisable (docs/design.md §5).
 
 use super::{Fallback, PavingCounts};
 use crate::interval::Inclusion;

@@ -1,4 +1,4 @@
-//! The decision: free set, strategy, fallback (DESIGN §5).
+//! The decision: free set, strategy, fallback (docs/design.md §5).
 
 mod candidates;
 mod config;

@@ -1,4 +1,4 @@
-//! The sound interval inclusion test (DESIGN §3).
+//! The sound interval inclusion test (docs/design.md §3).
 //!
 //! Predicate: `∃ t ∈ [0, H], c ∈ [c], q ∈ Q(t): |p + t·v(c) − q| < R`, with
 //! `R = rho + rho' + margin`. Time is cut into slices, bisected where undecided. On a slice

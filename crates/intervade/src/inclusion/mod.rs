@@ -1,4 +1,4 @@
-//! Inclusion tests between the primary's command box and one secondary (DESIGN §3).
+//! Inclusion tests between the primary's command box and one secondary (docs/design.md §3).
 
 mod geometric;
 mod interval_test;

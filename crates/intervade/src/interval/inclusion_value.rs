@@ -1,4 +1,4 @@
-//! The three-valued result of an inclusion test (DESIGN §3).
+//! The three-valued result of an inclusion test (docs/design.md §3).
 
 /// `1` (proved: no collision), `0` (collision certain), `[0,1]` (undecided).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -1,4 +1,4 @@
-//! A command `(speed, yaw, pitch)` held over a step (DESIGN §2).
+//! A command `(speed, yaw, pitch)` held over a step (docs/design.md §2).
 
 use super::Vec3;
 use crate::error::{finite, non_negative, Error};

@@ -1,4 +1,4 @@
-//! Boxes of commands: the admissible box `U` and its sub-boxes (DESIGN §2).
+//! Boxes of commands: the admissible box `U` and its sub-boxes (docs/design.md §2).
 
 use super::{AgentState, Command, Limits};
 use crate::error::{positive, Error};

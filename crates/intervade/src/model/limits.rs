@@ -1,4 +1,4 @@
-//! Kinematic limits of a 3D unicycle (DESIGN §2).
+//! Kinematic limits of a 3D unicycle (docs/design.md §2).
 
 use crate::error::{non_negative, Error};
 use crate::real::{Real, FRAC_PI_2};

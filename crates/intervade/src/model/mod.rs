@@ -1,4 +1,4 @@
-//! The model: agents, limits, commands, command boxes and sectors (DESIGN §2).
+//! The model: agents, limits, commands, command boxes and sectors (docs/design.md §2).
 
 mod braking;
 mod closest_approach;

@@ -1,4 +1,4 @@
-//! The seed's interval in space: a spherical sector of reachable end positions (DESIGN §2).
+//! The seed's interval in space: a spherical sector of reachable end positions (docs/design.md §2).
 
 use super::{CommandBox, Vec3};
 use crate::error::{positive, Error};

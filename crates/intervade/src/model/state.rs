@@ -1,4 +1,4 @@
-//! The state of one agent and the primary agent as the decision sees it (DESIGN §2).
+//! The state of one agent and the primary agent as the decision sees it (docs/design.md §2).
 
 use super::{CommandBox, Limits, Vec3};
 use crate::error::{finite, non_negative, Error};
@@ -68,7 +68,7 @@ impl Agent {
         Ok(())
     }
 
-    /// The admissible command box `U` over one step `dt` (DESIGN §2).
+    /// The admissible command box `U` over one step `dt` (docs/design.md §2).
     pub fn admissible(&self, dt: Real) -> Result<CommandBox, Error> {
         CommandBox::admissible(&self.state, &self.limits, dt)
     }

@@ -1,4 +1,4 @@
-//! Points and vectors of the world frame (x, y horizontal, z up; DESIGN §1).
+//! Points and vectors of the world frame (x, y horizontal, z up; docs/design.md §1).
 
 use crate::error::{finite, Error};
 use crate::real::{cos, sin, sqrt, Real};
@@ -32,7 +32,7 @@ impl Vec3 {
         Ok(Self::new(finite(field, x)?, finite(field, y)?, finite(field, z)?))
     }
 
-    /// Unit direction `d(psi, gamma) = (cos g cos p, cos g sin p, sin g)` (DESIGN §1).
+    /// Unit direction `d(psi, gamma) = (cos g cos p, cos g sin p, sin g)` (docs/design.md §1).
     #[inline]
     pub fn direction(yaw: Real, pitch: Real) -> Self {
         let cg = cos(pitch);

@@ -1,6 +1,6 @@
 //! Cooperative secondaries: they run intervade too and may share their chosen command.
 //!
-//! Protocol (DESIGN §4, `docs/guarantee.md`): within a step, agents decide in rounds of
+//! Protocol (docs/design.md §4, `docs/guarantee.md`): within a step, agents decide in rounds of
 //! local priority; a neighbour that has already decided this step shares its command and
 //! is predictable over `[0, dt]`, then random from the state that command leads to, or, with
 //! `brakes_after`, braking (the protocol's contingency under `Continuation::Brake`). A

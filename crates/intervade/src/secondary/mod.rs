@@ -1,4 +1,4 @@
-//! Secondary agents of every type the report names (DESIGN §4).
+//! Secondary agents of every type the report names (docs/design.md §4).
 
 mod affine;
 mod cooperative;

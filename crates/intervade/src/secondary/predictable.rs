@@ -1,4 +1,4 @@
-//! Predictable secondaries: constant velocity, or timed waypoints (DESIGN §4).
+//! Predictable secondaries: constant velocity, or timed waypoints (docs/design.md §4).
 
 use super::Affine;
 use crate::error::{non_negative, Error};

@@ -1,4 +1,4 @@
-//! Random secondaries: anything their limits allow (DESIGN §4).
+//! Random secondaries: anything their limits allow (docs/design.md §4).
 //!
 //! During step `k` (time `[k dt, (k+1) dt]`) the mover's speed, yaw and pitch lie in the
 //! sensed values widened by `(k+1)` steps of their rate limits, so its velocity lies in

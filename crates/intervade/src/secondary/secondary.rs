@@ -6,7 +6,7 @@ use crate::interval::{IBox3, Interval};
 use crate::model::{AgentState, BrakingPath, Limits, Vec3};
 use crate::real::Real;
 
-/// How a secondary may move (DESIGN §4).
+/// How a secondary may move (docs/design.md §4).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Motion<'a> {
     /// Does not move.
@@ -95,7 +95,7 @@ impl<'a> Secondary<'a> {
     }
 
     /// A box holding every position over `[0, horizon]`, from bounds alone (no trigonometry):
-    /// the broad phase of one decision (DESIGN §6). `None` when no cheap bound is known.
+    /// the broad phase of one decision (docs/design.md §6). `None` when no cheap bound is known.
     pub fn coarse_bounds(&self, horizon: Real) -> Option<IBox3> {
         let h = Interval::new_unchecked(0.0, horizon);
         let ball = |b: IBox3, speed: Real| {

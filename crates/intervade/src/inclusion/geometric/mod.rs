@@ -1,4 +1,4 @@
-//! The seed report's geometric inclusion test (report §3.2, Table 1; DESIGN §3).
+//! The seed report's geometric inclusion test (report §3.2, Table 1; docs/design.md §3).
 //!
 //! # Sets
 //! A sector `S(p, [r], [yaw], [pitch]) = { p + r·d(yaw, pitch) }`, with
@@ -40,7 +40,7 @@
 //!   `sector.pitch`: the report's "head-on" restriction. Use the interval test for 3D.
 //! - End positions only, no radii, plain floating point: this test is **not** claimed sound.
 //!   The sound test is [`test_motion_secondary`](crate::inclusion::test_motion_secondary).
-//!   Its `0` is "one sector inside the other", not "every command collides" (DESIGN §3).
+//!   Its `0` is "one sector inside the other", not "every command collides" (docs/design.md §3).
 //!
 //! [`Inclusion::Colliding`]: crate::Inclusion::Colliding
 //! [`Inclusion::Undecided`]: crate::Inclusion::Undecided
