@@ -6,9 +6,10 @@
 //! segment–box distance (agent–box). A pair is in contact during a step when that distance
 //! is below `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
 //! contact the step before); a guarantee violation is counted per pair-step in contact that
-//! a proved-free command covered: see [`Cover::covers`].
+//! a proved-free command covered (`AgentDecision::covers`).
 
-use crate::broad_phase::Grid;
+use intervade_swarm::grid::Grid;
+use intervade_swarm::AgentDecision;
 use crate::geometry::{min_distance_linear, segment_box_distance};
 use crate::metrics::{quantile, Metrics};
 use crate::simulation::{SimAgent, Simulation};
@@ -48,24 +49,10 @@ fn min_opt(a: Option<f64>, b: Option<f64>) -> Option<f64> {
     }
 }
 
-/// Which proofs cover which pairs this step.
-pub(crate) struct Cover<'a> {
-    /// Whether each agent's command was proved free.
-    pub(crate) proved: &'a [bool],
-    /// Protocol round in which each cooperative agent decided.
-    pub(crate) round: &'a [usize],
-    /// How deciders modelled cooperative neighbours deciding after them.
-    pub(crate) undecided: crate::config::UndecidedModel,
-}
-
-impl Cover<'_> {
-    /// Whether the proof of cooperative agent `i` covers its pair with `j`: always for a
-    /// non-cooperative `j`; for a cooperative `j`, unless `i` decided first and modelled `j` as
-    /// yielding — then the pair is `j`'s to prove, with `i`'s command known.
-    fn covers(&self, i: usize, j_cooperative: bool, j: usize) -> bool {
-        let yielded_to_by_j = self.undecided == crate::config::UndecidedModel::Yield && self.round[i] < self.round[j];
-        self.proved[i] && !(j_cooperative && yielded_to_by_j)
-    }
+/// Whether the proof of agent `i` covers its pair with `j`: `i`'s command was proved free
+/// and `j` was not taken as yielding (then `j`'s decision covers the pair).
+fn covers(decided: &[Option<&AgentDecision>], i: usize, j: usize) -> bool {
+    decided[i].is_some_and(|d| d.covers(j as u64))
 }
 
 /// Per cooperative agent: least separation ratio, and pairs in contact with a violation flag.
@@ -81,11 +68,11 @@ fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64
 }
 
 /// Checks the step about to be taken: `velocity[i]` held by agent `i` for `dt`;
-/// `cover` says which proved-free commands cover which pairs.
+/// `decided` holds each cooperative agent's decision, which says which pairs its proof covers.
 pub(crate) fn check_step(
     agents: &[SimAgent],
     velocity: &[Vec3],
-    cover: &Cover,
+    decided: &[Option<&AgentDecision>],
     dt: f64,
     previous: &HashSet<(usize, usize)>,
 ) -> StepContacts {
@@ -113,7 +100,7 @@ pub(crate) fn check_step(
                 }
                 if d < sum {
                     let coop = b.is_cooperative();
-                    let violation = cover.covers(i, coop, b.id) || (coop && cover.covers(b.id, true, i));
+                    let violation = covers(decided, i, b.id) || (coop && covers(decided, b.id, i));
                     hits.push(((i.min(b.id), i.max(b.id)), violation));
                 }
             };
@@ -126,7 +113,7 @@ pub(crate) fn check_step(
             });
             let reach = a.radius + velocity[i].norm() * dt + 1.0;
             for o in &obstacles {
-                let (q, r) = crate::methods::obstacle_closest(o, a.state.position);
+                let (q, r) = obstacle_closest(o, a.state.position);
                 if (q - a.state.position).norm() - r <= reach {
                     visit(o);
                 }
@@ -180,5 +167,16 @@ pub(crate) fn summarise(sim: &Simulation) -> Metrics {
         neighbour_cap_hits: t.cap_hits,
         rounds_max: t.rounds_max,
         rounds_mean: if steps == 0 { 0.0 } else { t.rounds_sum as f64 / steps as f64 },
+    }
+}
+
+/// Closest point of a static obstacle to `p`, and the obstacle's own radius.
+fn obstacle_closest(o: &SimAgent, p: Vec3) -> (Vec3, f64) {
+    match o.kind {
+        AgentKind::Static(Shape::Aabb { min, max }) => {
+            let c = Vec3::new(p.x.clamp(min.x, max.x), p.y.clamp(min.y, max.y), p.z.clamp(min.z, max.z));
+            (c, 0.0)
+        }
+        _ => (o.state.position, o.radius),
     }
 }

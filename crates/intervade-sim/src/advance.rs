@@ -16,7 +16,7 @@ pub(crate) fn advance(sim: &mut Simulation, commands: &[Command], velocity: &[Ve
         let i = a.id;
         let old = a.state.position;
         let new = match &a.kind {
-            AgentKind::Predictable(Path::Waypoints(points)) => crate::admit::position_at(points, t_end),
+            AgentKind::Predictable(Path::Waypoints(points)) => intervade_swarm::path_position(points, t_end),
             AgentKind::Static(_) => old,
             _ => old + velocity[i] * dt,
         };

@@ -1,195 +1,30 @@
-//! Settings of one run: step, horizon, method, sensing noise, protocol and broad-phase caps.
+//! Settings of one run: the swarm's settings (`intervade_swarm::SwarmConfig`, whose defaults
+//! they take), plus what only a simulation has: sensing noise, the goal tolerance and the
+//! recording of trajectories. The TOML `[config]` table of a scenario is this struct.
 
 use crate::error::SimError;
-use core::fmt;
-use core::str::FromStr;
-use intervade::{Continuation, Fallback, Strategy};
+use intervade::Strategy;
+pub use intervade_swarm::{IntervalParams, MethodKind, OrcaParams, PotentialParams, Preference, UndecidedModel};
+use intervade_swarm::{non_negative, SwarmConfig};
 use serde::{Deserialize, Serialize};
 
-/// How the controlled (cooperative) agents choose their commands in a run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum MethodKind {
-    /// intervade, Algorithm 1 of the seed report as written (not sound).
-    Seed,
-    /// intervade, sound per-dimension bisection.
-    Bisect,
-    /// intervade, SIVIA paving of the admissible box.
-    Paving,
-    /// ORCA through `dodgy_3d` (RVO2-3D port), its velocity then clamped to the vehicle's limits.
-    Orca,
-    /// Attractive goal + repulsive neighbours, clamped to the limits (seed report §2).
-    PotentialField,
-    /// Straight to the goal, no avoidance.
-    Straight,
-}
-
-impl MethodKind {
-    /// Every method, in the order of the comparison tables.
-    pub const ALL: [MethodKind; 6] = [
-        MethodKind::Seed,
-        MethodKind::Bisect,
-        MethodKind::Paving,
-        MethodKind::Orca,
-        MethodKind::PotentialField,
-        MethodKind::Straight,
-    ];
-
-    /// The name used in scenario files, on the command line and in metrics (`potential-field`).
-    pub fn name(self) -> &'static str {
-        match self {
-            MethodKind::Seed => "seed",
-            MethodKind::Bisect => "bisect",
-            MethodKind::Paving => "paving",
-            MethodKind::Orca => "orca",
-            MethodKind::PotentialField => "potential-field",
-            MethodKind::Straight => "straight",
-        }
-    }
-
-    /// Whether the method runs the intervade core (and so the cooperative protocol).
-    pub fn is_interval(self) -> bool {
-        matches!(self, MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving)
-    }
-}
-
-impl fmt::Display for MethodKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for MethodKind {
-    type Err = SimError;
-    fn from_str(s: &str) -> Result<Self, SimError> {
-        MethodKind::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| {
-            SimError::new(
-                "method",
-                format!("unknown method `{s}` (seed, bisect, paving, orca, potential-field, straight)"),
-            )
-        })
-    }
-}
-
-/// Bounded sensing errors (docs/design.md §4): what each agent knows of the others.
+/// Bounded sensing errors (docs/design.md §4), drawn per agent and step.
 ///
-/// The measured value is the true one plus uniform noise in `[-bound, bound]` on each axis;
-/// the core is given `measured ± bound`, which contains the true value (sound).
+/// Every agent's localisation (what it knows of its own position and shares in its
+/// messages) is the true position plus uniform noise in `[-position, position]` on each
+/// axis, given as `measured ± position`, which contains the truth. Non-cooperative movers
+/// are sensed with position and velocity noise, `delay_steps` old, widened by what their
+/// limits allow over the delay. Cooperative agents know their own speed and heading (the
+/// command they hold) and share them exactly.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Noise {
     /// Position error bound per axis (m).
     pub position: f64,
-    /// Velocity error bound per axis (m/s).
+    /// Velocity error bound per axis (m/s), for sensing non-cooperative movers.
     pub velocity: f64,
-    /// Measurements are this many steps old; the boxes are widened by what the limits
-    /// allow over the delay, so they stay sound.
+    /// Measurements of non-cooperative movers are this many steps old.
     pub delay_steps: usize,
-}
-
-/// Parameters of the interval methods (see `intervade::Method`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct IntervalParams {
-    /// Bisections per dimension from each side (seed, bisect): speed, yaw, pitch.
-    pub steps: [usize; 3],
-    /// Smallest box width relative to `U` (paving).
-    pub eps: f64,
-    /// Most boxes tested (paving).
-    pub max_boxes: usize,
-    /// Candidate lattice per dimension over `U` (seed, bisect).
-    pub grid: usize,
-    /// What the core does when nothing is proved free.
-    pub fallback: Fallback,
-    /// Time slices per inclusion test.
-    pub time_slices: usize,
-    /// Extra clearance (m) a decision first tries to keep, on top of `margin`; only if no
-    /// command is proved free with it does the decision retry without it. Agents then keep
-    /// a little apart instead of skimming at contact distance, where nothing can be proved
-    /// for the next step.
-    pub buffer: f64,
-    /// Bisect: test candidates inside collision boxes on their own (`intervade::Config::refine`).
-    pub refine: bool,
-    /// Look-ahead (s) of the goal-directed choice among proved-free commands: commands
-    /// whose extrapolation meets a neighbour's predicted motion within it cost more. 0: off.
-    /// Used with `preference = "goal"` only (ORCA anticipates on its own).
-    pub anticipation: f64,
-    /// The preferred command given to the strategy.
-    pub preference: Preference,
-    /// What a decision assumes of its agent after the step (`intervade::Continuation`); with
-    /// `brake`, cooperative neighbours are taken to brake after their step too (the
-    /// protocol's contingency, `docs/cooperative.md`).
-    pub continuation: Continuation,
-}
-
-/// What an interval method's strategy is given as the preferred command: the proof decides
-/// what is allowed, this only what is wanted.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Preference {
-    /// Straight to the goal at top speed.
-    Goal,
-    /// ORCA's reciprocal velocity (`SimConfig::orca`), clamped to the limits: ORCA proposes,
-    /// the interval method proves. ORCA plans with every radius enlarged by `buffer`, so that
-    /// what it proposes keeps the clearance the proof asks for (else the proof clips most
-    /// proposals, and a dense crowd jams).
-    Orca,
-}
-
-/// Parameters of ORCA, the peer (and the `orca` preference of the interval methods).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct OrcaParams {
-    /// Time horizon (s) of the velocity obstacles.
-    pub time_horizon: f64,
-    /// Nearest sensed neighbours ORCA takes into account.
-    pub max_neighbours: usize,
-    /// Half-side (m/s) of the seeded perturbation of the preferred velocity (RVO2's remedy
-    /// for deadlocks of perfect symmetry); 0: none.
-    pub perturbation: f64,
-}
-
-impl Default for OrcaParams {
-    /// RVO2-3D's Sphere example: time horizon 10 s, 10 neighbours; the perturbation of
-    /// its Blocks and Circle examples, 10 times larger (theirs is 1e-4 m/s, in `f32` near
-    /// speeds of 1–2 m/s: a few ulps).
-    fn default() -> Self {
-        Self { time_horizon: 10.0, max_neighbours: 10, perturbation: 1e-3 }
-    }
-}
-
-impl Default for IntervalParams {
-    fn default() -> Self {
-        Self {
-            steps: [8, 8, 8],
-            eps: 0.05,
-            max_boxes: 256,
-            grid: 5,
-            fallback: Fallback::MaxClearance,
-            time_slices: 16,
-            buffer: 0.1,
-            refine: true,
-            anticipation: 1.0,
-            preference: Preference::Orca,
-            continuation: Continuation::Hold,
-        }
-    }
-}
-
-/// Parameters of the potential-field baseline.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PotentialParams {
-    /// Neighbours whose surface distance is below this range repel (m).
-    pub range: f64,
-    /// Gain of the repulsion (m²/s): speed added is `gain · (1/d − 1/range) / d`.
-    pub gain: f64,
-}
-
-impl Default for PotentialParams {
-    fn default() -> Self {
-        Self { range: 3.0, gain: 1.0 }
-    }
 }
 
 /// Settings of a simulation run.
@@ -214,17 +49,15 @@ pub struct SimConfig {
     pub orca: OrcaParams,
     /// Sensing noise.
     pub noise: Noise,
-    /// Seed of every random stream (noise, random movers, generators).
+    /// Seed of every random stream (noise, random movers, generators, priorities).
     pub seed: u64,
-    /// Cap on priority rounds of the cooperative protocol per step (see `docs/cooperative.md`).
+    /// Cap on priority rounds of the cooperative protocol per step (see `docs/swarm.md`).
     pub max_rounds: usize,
     /// How a decider models cooperative neighbours that decide after it this step.
     pub undecided: UndecidedModel,
-    /// Most neighbours (movers) given to one decision: the nearest are kept; a cut of one
-    /// within the interaction range is counted.
+    /// Most neighbours (movers) given to one decision.
     pub max_neighbours: usize,
-    /// Movers this close (m) are seen even beyond the interaction range: ORCA and the choice
-    /// among proved-free commands look further ahead than the proof needs.
+    /// Movers this close (m) are seen even beyond the interaction range.
     pub sensing_range: f64,
     /// A controlled agent has reached its goal once within this distance of it (m).
     pub goal_tolerance: f64,
@@ -234,37 +67,57 @@ pub struct SimConfig {
 
 impl Default for SimConfig {
     fn default() -> Self {
+        Self::from_swarm(&SwarmConfig::default())
+    }
+}
+
+impl SimConfig {
+    /// The swarm's settings with the simulator's defaults for the rest.
+    pub fn from_swarm(s: &SwarmConfig) -> Self {
         Self {
-            dt: 0.125,
-            horizon: 0.125,
-            margin: 0.0,
-            method: MethodKind::Bisect,
-            strategy: Strategy::GoalDirected,
-            interval: IntervalParams::default(),
-            potential: PotentialParams::default(),
-            orca: OrcaParams::default(),
+            dt: s.dt,
+            horizon: s.horizon,
+            margin: s.margin,
+            method: s.method,
+            strategy: s.strategy,
+            interval: s.interval,
+            potential: s.potential,
+            orca: s.orca,
             noise: Noise::default(),
-            seed: 0,
-            max_rounds: 64,
-            undecided: UndecidedModel::Yield,
-            max_neighbours: 32,
-            sensing_range: 15.0,
+            seed: s.seed,
+            max_rounds: s.max_rounds,
+            undecided: s.undecided,
+            max_neighbours: s.max_neighbours,
+            sensing_range: s.sensing_range,
             goal_tolerance: 0.5,
             record_trajectories: true,
         }
     }
-}
 
-/// How a cooperative agent models the cooperative neighbours that decide after it in the
-/// same step (`docs/cooperative.md`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum UndecidedModel {
-    /// As braking (holding their heading at their least reachable speed): they will decide
-    /// knowing this agent's command, so the pair's safety is proved by their decision, and
-    /// braking stays free for them. Needs the protocol's rounds.
-    Yield,
-    /// As random within their limits (the report's scheme): every decision covers every
-    /// neighbour on its own.
-    Random,
+    /// The settings of the swarm that decides for the run's agents.
+    pub fn swarm(&self) -> SwarmConfig {
+        SwarmConfig {
+            dt: self.dt,
+            horizon: self.horizon,
+            margin: self.margin,
+            method: self.method,
+            strategy: self.strategy,
+            interval: self.interval,
+            potential: self.potential,
+            orca: self.orca,
+            seed: self.seed,
+            max_rounds: self.max_rounds,
+            undecided: self.undecided,
+            max_neighbours: self.max_neighbours,
+            sensing_range: self.sensing_range,
+        }
+    }
+
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), SimError> {
+        self.swarm().validate()?;
+        non_negative("config.noise.position", self.noise.position)?;
+        non_negative("config.noise.velocity", self.noise.velocity)?;
+        non_negative("config.goal_tolerance", self.goal_tolerance)
+    }
 }

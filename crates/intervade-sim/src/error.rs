@@ -1,36 +1,10 @@
-//! Errors: which field was wrong and why; scenario errors also name the file.
+//! Errors: which field was wrong and why ([`SimError`], the swarm's); scenario errors also
+//! name the file.
 
 use core::fmt;
 
-/// An invalid setting, agent or simulation request.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SimError {
-    /// Offending field (dotted path), e.g. `agents[3].radius` or `config.dt`.
-    pub field: String,
-    /// Why, e.g. `must be non-negative`.
-    pub reason: String,
-}
-
-impl SimError {
-    /// An error for `field` with `reason`.
-    pub fn new(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Self { field: field.into(), reason: reason.into() }
-    }
-
-    /// The core's error, its field prefixed by `prefix` (e.g. `agents[3]`).
-    pub fn core(prefix: &str, e: intervade::Error) -> Self {
-        let field = if prefix.is_empty() { e.field.to_string() } else { format!("{prefix}.{}", e.field) };
-        Self::new(field, e.reason)
-    }
-}
-
-impl fmt::Display for SimError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.field, self.reason)
-    }
-}
-
-impl core::error::Error for SimError {}
+/// An invalid setting, agent or simulation request: the swarm's error type.
+pub use intervade_swarm::SwarmError as SimError;
 
 /// A scenario that could not be read, parsed or validated.
 ///

@@ -42,16 +42,11 @@ extern crate alloc;
 mod accounting;
 mod admit;
 mod advance;
-mod broad_phase;
 mod config;
-mod config_check;
 mod error;
 pub mod geometry;
-mod limits;
-mod methods;
+mod members;
 mod metrics;
-mod neighbourhood;
-mod protocol;
 mod rng;
 pub mod scenario;
 mod sensing;
@@ -63,7 +58,7 @@ pub use config::{
     IntervalParams, MethodKind, Noise, OrcaParams, PotentialParams, Preference, SimConfig, UndecidedModel,
 };
 pub use error::{ScenarioError, SimError};
-pub use limits::{clamp_velocity, holonomic};
+pub use intervade_swarm::{clamp_velocity, holonomic};
 pub use metrics::{quantile, Metrics, StepSeries};
 pub use scenario::Scenario;
 pub use simulation::{SimAgent, Simulation, StepReport};

@@ -1,12 +1,16 @@
-//! Bounded sensing (docs/design.md §4): measured = true + uniform noise within the bound on each
-//! axis, given to the core as `measured ± bound` (which contains the true value), widened
-//! by what the target's limits allow over the measurement's age when there is a delay.
+//! Bounded sensing (docs/design.md §4), the simulator's side: what the swarm is told each
+//! step. Every agent's localisation is the true position plus uniform noise within the bound
+//! on each axis, given as `measured ± bound` (which contains the truth). Non-cooperative
+//! movers are sensed with position and velocity noise, `delay_steps` old; the swarm widens
+//! old measurements by what the movers' limits allow over their age.
 
 use crate::config::Noise;
 use crate::rng::{stream, Purpose};
+use crate::simulation::SimAgent;
 use alloc::collections::VecDeque;
 use intervade::secondary::SensedState;
 use intervade::{AgentState, Command, IBox3, Interval, Limits, Vec3};
+use intervade_swarm::Measured;
 use rand::RngExt;
 
 /// Past states of every agent, newest first (`at(0)` is now).
@@ -29,61 +33,62 @@ impl History {
     }
 }
 
-/// What an observer knows of one target this step.
-pub(crate) struct Sensed {
-    /// Point estimates (what ORCA and the potential field use).
-    pub(crate) position: Vec3,
-    pub(crate) velocity: Vec3,
-    /// Sound boxes (what the interval methods use).
-    pub(crate) state: SensedState,
-    pub(crate) position_box: IBox3,
-    pub(crate) velocity_box: IBox3,
-}
-
 /// Relative widening for rounding in the measurement arithmetic.
 fn slack(x: f64) -> f64 {
     1e-9 * (1.0 + x.abs())
 }
 
-/// Senses `target` (with limits `limits` and speed bound `speed_bound`) from `observer`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn sense(
-    history: &History,
-    noise: &Noise,
-    seed: u64,
-    step: usize,
-    observer: usize,
-    target: usize,
-    limits: &Limits,
-    speed_bound: f64,
-    dt: f64,
-) -> Sensed {
+/// Uniform noise within `bound` on each axis, keyed by (target, step).
+fn jitter(noise: &Noise, seed: u64, target: usize, step: usize) -> (Vec3, Vec3) {
+    if noise.position <= 0.0 && noise.velocity <= 0.0 {
+        return (Vec3::ZERO, Vec3::ZERO);
+    }
+    let mut rng = stream(seed, Purpose::Noise.key(), target as u64, step as u64, 0);
+    let mut draw = |b: f64| if b > 0.0 { rng.random_range(-b..=b) } else { 0.0 };
+    let p = Vec3::new(draw(noise.position), draw(noise.position), draw(noise.position));
+    let v = Vec3::new(draw(noise.velocity), draw(noise.velocity), draw(noise.velocity));
+    (p, v)
+}
+
+/// What a cooperative agent knows of itself at `step` (and shares): its position within the
+/// localisation bound, its speed and heading exactly (the command it holds).
+pub(crate) fn localise(noise: &Noise, seed: u64, step: usize, a: &SimAgent, now: f64) -> Measured {
+    let mut m = Measured::exact(now, &a.state);
+    if noise.position > 0.0 {
+        let p = a.state.position + jitter(noise, seed, a.id, step).0;
+        m.state.position = widen(p, noise.position);
+    }
+    m
+}
+
+/// A non-cooperative mover's measurement: `delay_steps` old, with position and velocity
+/// noise.
+pub(crate) struct MoverReading {
+    /// When it was measured (s).
+    pub(crate) time: f64,
+    /// Its position box.
+    pub(crate) position: IBox3,
+    /// Its velocity box.
+    pub(crate) velocity: IBox3,
+    /// Its state box (position, speed, yaw, pitch).
+    pub(crate) state: SensedState,
+}
+
+/// Senses `target` (with `limits`) at `step`.
+
+pub(crate) fn sense_mover(history: &History, noise: &Noise, seed: u64, step: usize, target: usize, limits: &Limits, dt: f64) -> MoverReading {
     let (states, age) = history.at(noise.delay_steps);
     let s = states[target];
-    let true_v = Command::new(s.speed, s.yaw, s.pitch).velocity();
-    let (mut p, mut v) = (s.position, true_v);
-    if noise.position > 0.0 || noise.velocity > 0.0 {
-        let mut rng = stream(seed, Purpose::Noise, observer as u64, target as u64, step as u64);
-        let mut jitter = |b: f64| if b > 0.0 { rng.random_range(-b..=b) } else { 0.0 };
-        p = p + Vec3::new(jitter(noise.position), jitter(noise.position), jitter(noise.position));
-        v = v + Vec3::new(jitter(noise.velocity), jitter(noise.velocity), jitter(noise.velocity));
-    }
-    let elapsed = age as f64 * dt;
-    // Over the delay the target moved at most speed_bound · elapsed (a ball, inside the box).
-    let spread = noise.position + speed_bound * elapsed;
-    let position_box = widen(p, spread);
-    let velocity_box = widen(v, noise.velocity);
-    let mut state = if noise.velocity > 0.0 { from_velocity_box(v, noise.velocity, limits) } else { exact(&s) };
-    state.position = position_box;
-    // The target's command may have changed on each step of the delay.
-    let k = elapsed;
-    state.speed = grow(state.speed, limits.accel_max * k)
-        .intersect(Interval::new_unchecked(limits.speed_min, limits.speed_max.max(limits.speed_min)))
-        .unwrap_or(state.speed);
-    state.yaw = grow(state.yaw, limits.yaw_rate_max * k);
-    state.pitch = clip_pitch(grow(state.pitch, limits.pitch_rate_max * k));
-    // Point estimate of the position now: extrapolated along the measured velocity.
-    Sensed { position: p + v * elapsed, velocity: v, state, position_box, velocity_box }
+    let measured_at = step - age;
+    let (dp, dv) = jitter(noise, seed, target, measured_at);
+    let p = s.position + dp;
+    let v = Command::new(s.speed, s.yaw, s.pitch).velocity() + dv;
+    let mut state = if noise.velocity > 0.0 { from_velocity_box(v, noise.velocity, limits) } else { SensedState::exact(&s) };
+    // A speed beyond its declared range is not possible: the measurement is clipped to it.
+    let speeds = Interval::new_unchecked(limits.speed_min, limits.speed_max.max(limits.speed_min));
+    state.speed = state.speed.intersect(speeds).unwrap_or(state.speed);
+    state.position = widen(p, noise.position);
+    MoverReading { time: measured_at as f64 * dt, position: state.position, velocity: widen(v, noise.velocity), state }
 }
 
 fn widen(c: Vec3, r: f64) -> IBox3 {
@@ -101,10 +106,6 @@ fn grow(i: Interval, r: f64) -> Interval {
 fn clip_pitch(i: Interval) -> Interval {
     use core::f64::consts::FRAC_PI_2;
     Interval::new_unchecked(i.lo.max(-FRAC_PI_2), i.hi.min(FRAC_PI_2))
-}
-
-fn exact(s: &AgentState) -> SensedState {
-    SensedState::exact(s)
 }
 
 /// Speed, yaw and pitch intervals that contain those of every velocity within `b` of `v`

@@ -7,6 +7,7 @@ use crate::metrics::{Metrics, StepSeries};
 use crate::sensing::History;
 use crate::spec::{AgentId, AgentKind, AgentSpec};
 use intervade::{AgentState, Command, Limits, Vec3};
+use intervade_swarm::Swarm;
 
 /// An agent as the simulation holds it (read back with [`Simulation::agents`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -25,8 +26,6 @@ pub struct SimAgent {
     pub goal: Option<Vec3>,
     /// Start position.
     pub start: Vec3,
-    /// Greatest speed it can have (limits, or its known path): used by the broad phase.
-    pub speed_bound: f64,
     /// Time (s) at which it first came within `goal_tolerance` of its goal.
     pub reached_at: Option<f64>,
     /// Path length travelled so far (m).
@@ -89,13 +88,17 @@ pub struct Simulation {
     pub(crate) trajectories: Vec<Vec<Vec3>>,
     pub(crate) series: StepSeries,
     pub(crate) totals: Totals,
+    /// The swarm that decides for the cooperative agents (ids are the agents' indices).
+    pub(crate) swarm: Swarm,
 }
 
 impl Simulation {
     /// An empty simulation (the configuration is validated).
     pub fn new(config: SimConfig) -> Result<Self, SimError> {
         config.validate()?;
+        let swarm = Swarm::new(config.swarm())?;
         Ok(Self {
+            swarm,
             config,
             scenario: String::new(),
             agents: Vec::new(),
@@ -119,6 +122,8 @@ impl Simulation {
         }
         let id = self.agents.len();
         let agent = crate::step::admit(&self.config, id, spec)?;
+        let added = crate::members::join(&mut self.swarm, &agent)?;
+        debug_assert_eq!(added, id as u64, "the swarm's ids are the simulation's indices");
         self.trajectories.push(vec![agent.state.position]);
         self.agents.push(agent);
         Ok(id)
@@ -134,6 +139,7 @@ impl Simulation {
         if !a.is_cooperative() {
             return Err(SimError::new(field, "only cooperative agents have goals"));
         }
+        self.swarm.set_target(id as u64, intervade_swarm::Target::Goal(goal))?;
         a.goal = Some(goal);
         a.reached_at = None;
         a.path_length_at_reach = None;
@@ -165,6 +171,11 @@ impl Simulation {
     /// Every agent, by id.
     pub fn agents(&self) -> &[SimAgent] {
         &self.agents
+    }
+
+    /// The swarm that decides for the cooperative agents (its ids are the agents' indices).
+    pub fn swarm(&self) -> &Swarm {
+        &self.swarm
     }
 
     /// The configuration.

@@ -7,16 +7,7 @@ use serde::{Deserialize, Serialize};
 /// Index of an agent in its simulation, in order of `Simulation::add_agent`.
 pub type AgentId = usize;
 
-/// One timed waypoint of a predictable mover: absolute simulation time (s) and position.
-/// Times must be multiples of the step `dt`, so each step is one straight segment.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TimedPoint {
-    /// Simulation time (s).
-    pub t: f64,
-    /// Position at that time.
-    pub position: Vec3,
-}
+pub use intervade_swarm::TimedPoint;
 
 /// A predictable mover's known trajectory, followed exactly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -136,7 +127,7 @@ impl AgentSpec {
             yaw: 0.0,
             pitch: 0.0,
             radius,
-            limits: crate::limits::holonomic(0.0, 1.0),
+            limits: intervade_swarm::holonomic(0.0, 1.0),
             goal: None,
         }
     }

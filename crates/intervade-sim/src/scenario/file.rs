@@ -33,12 +33,23 @@ pub(crate) struct ScenarioFile {
     pub(crate) obstacle: Vec<ObstacleEntry>,
 }
 
+/// The tables of a file that make its agents, kept in the `Scenario` so that
+/// `Scenario::with_agents` can generate them anew for another count.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct AgentSource {
+    pub(crate) body: Body,
+    pub(crate) layout: Option<Layout>,
+    pub(crate) mix: Mix,
+    pub(crate) agent: Vec<Entry>,
+    pub(crate) obstacle: Vec<ObstacleEntry>,
+}
+
 fn default_steps() -> usize {
     1000
 }
 
 /// Body and limits (radians, per second).
-#[derive(Deserialize, Clone, Copy)]
+#[derive(Deserialize, Clone, Copy, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub(crate) struct Body {
     pub(crate) radius: f64,
@@ -72,7 +83,7 @@ impl Default for Body {
 }
 
 /// A generator: `kind` and its parameters (unused ones are rejected by validation).
-#[derive(Deserialize, Clone)]
+#[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct Layout {
     pub(crate) kind: String,
@@ -92,7 +103,7 @@ pub(crate) struct Layout {
 }
 
 /// Turning generated agents into non-cooperative movers.
-#[derive(Deserialize, Clone, Default)]
+#[derive(Deserialize, Clone, Default, Debug, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub(crate) struct Mix {
     pub(crate) random_fraction: f64,
@@ -104,7 +115,7 @@ pub(crate) struct Mix {
 }
 
 /// One explicit agent.
-#[derive(Deserialize, Clone)]
+#[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct Entry {
     /// `cooperative`, `random`, `constant_velocity` or `waypoints`.
@@ -123,7 +134,7 @@ pub(crate) struct Entry {
 }
 
 /// A timed waypoint: absolute time (s, a multiple of `config.dt`) and position.
-#[derive(Deserialize, Clone)]
+#[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct WaypointEntry {
     pub(crate) t: f64,
@@ -131,7 +142,7 @@ pub(crate) struct WaypointEntry {
 }
 
 /// One static obstacle: `sphere` (center, radius) or `aabb` (min, max).
-#[derive(Deserialize, Clone)]
+#[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct ObstacleEntry {
     pub(crate) kind: String,

@@ -65,7 +65,7 @@ pub(crate) fn swarm(n: usize, density: f64, radius: f64, seed: u64) -> Vec<(Vec3
     let side = (n as f64 / density).cbrt();
     let m = (n as f64).cbrt().ceil().max(1.0) as usize;
     let pitch = side / m as f64;
-    let mut rng = stream(seed, Purpose::Layout, 0, 0, 0);
+    let mut rng = stream(seed, Purpose::Layout.key(), 0, 0, 0);
     // Jitter within the cell keeps 2·radius + 10% of the cell between neighbours.
     let jitter = ((pitch - 2.0 * radius) * 0.45).max(0.0);
     let mut cells: Vec<usize> = (0..m * m * m).collect();

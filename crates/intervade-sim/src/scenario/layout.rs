@@ -120,7 +120,7 @@ fn obstacle_field(l: &Layout, radius: f64, limits: Limits) -> Result<Vec<AgentSp
             AgentSpec::cooperative(Vec3::new(-len / 2.0, y(k), 0.0), Vec3::new(len / 2.0, y(k), 0.0), radius, limits)
         })
         .collect();
-    let mut rng = stream(l.seed, Purpose::Layout, 1, 0, 0);
+    let mut rng = stream(l.seed, Purpose::Layout.key(), 1, 0, 0);
     let keep_off = len / 2.0 - 2.0 * r_obs - 4.0 * radius;
     if keep_off <= 0.0 {
         return Err(("layout.length".into(), "leaves no room for obstacles between start and goal lines".into()));
@@ -166,7 +166,7 @@ pub(crate) fn apply_mix(specs: &mut [AgentSpec], mix: &Mix, seed: u64, speed_max
         }
     };
     let mut coop: Vec<usize> = (0..specs.len()).filter(|&i| specs[i].goal.is_some()).collect();
-    shuffle(&mut coop, &mut stream(seed, Purpose::Layout, 2, 0, 0));
+    shuffle(&mut coop, &mut stream(seed, Purpose::Layout.key(), 2, 0, 0));
     let n_random = (mix.random_fraction * coop.len() as f64).round() as usize;
     let n_pred = ((mix.predictable_fraction * coop.len() as f64).round() as usize).min(coop.len() - n_random);
     for &i in &coop[..n_random] {

@@ -5,6 +5,7 @@ mod builtin;
 mod file;
 mod generators;
 mod layout;
+mod resize;
 mod toml_error;
 mod validate;
 
@@ -29,6 +30,9 @@ pub struct Scenario {
     pub agents: Vec<AgentSpec>,
     /// Step budget of a run (`Simulation::run` stops earlier once all have arrived).
     pub max_steps: usize,
+    /// The file's tables that made `agents` (`None` if not read from a file): what
+    /// [`Scenario::with_agents`] generates anew.
+    source: Option<file::AgentSource>,
 }
 
 impl Scenario {

@@ -1,11 +1,12 @@
 //! From a parsed file to a `Scenario`: explicit checks (NaN, negative radius, unknown kinds,
 //! parameters a layout does not use, ...) naming the file and the field.
 
-use super::file::{Body, Entry, ObstacleEntry, ScenarioFile};
+use super::file::{AgentSource, Body, Entry, ObstacleEntry, ScenarioFile};
 use super::layout::{apply_mix, generate, Problem};
 use super::Scenario;
+use crate::config::SimConfig;
 use crate::error::ScenarioError;
-use crate::limits::holonomic;
+use intervade_swarm::holonomic;
 use crate::spec::{AgentSpec, TimedPoint};
 use intervade::{Limits, Vec3};
 
@@ -122,32 +123,13 @@ fn obstacle(k: usize, o: &ObstacleEntry) -> Result<AgentSpec, Problem> {
 
 /// Builds and checks the scenario read from `file`.
 pub(crate) fn build(file: &str, raw: ScenarioFile) -> Result<Scenario, ScenarioError> {
-    let err = |(field, reason): Problem| ScenarioError::new(file, field, reason);
     if raw.name.trim().is_empty() {
         return Err(ScenarioError::new(file, "name", "must not be empty"));
     }
     raw.config.validate().map_err(|e| ScenarioError::new(file, e.field, e.reason))?;
-    let dt = raw.config.dt;
-    let lim = limits(&raw.agents, dt).map_err(err)?;
-    let mut agents = match &raw.layout {
-        Some(l) => generate(l, raw.agents.radius, lim, dt).map_err(err)?,
-        None => Vec::new(),
-    };
-    let mix_seed = raw.layout.as_ref().map_or(0, |l| l.seed);
-    apply_mix(&mut agents, &raw.mix, mix_seed, raw.agents.speed_max, dt).map_err(err)?;
-    for (k, e) in raw.agent.iter().enumerate() {
-        agents.push(entry(k, e, raw.agents.radius, lim).map_err(err)?);
-    }
-    for (k, o) in raw.obstacle.iter().enumerate() {
-        agents.push(obstacle(k, o).map_err(err)?);
-    }
-    if agents.is_empty() {
-        return Err(ScenarioError::new(file, "layout", "the scenario has no agents (give [layout] or [[agent]])"));
-    }
-    // Every agent must be admissible as the simulation will check it.
-    for (i, spec) in agents.iter().enumerate() {
-        crate::admit::admit(&raw.config, i, spec.clone()).map_err(|e| ScenarioError::new(file, e.field, e.reason))?;
-    }
+    let source =
+        AgentSource { body: raw.agents, layout: raw.layout, mix: raw.mix, agent: raw.agent, obstacle: raw.obstacle };
+    let agents = agents(file, &source, &raw.config)?;
     Ok(Scenario {
         name: raw.name,
         description: raw.description,
@@ -155,5 +137,35 @@ pub(crate) fn build(file: &str, raw: ScenarioFile) -> Result<Scenario, ScenarioE
         config: raw.config,
         agents,
         max_steps: raw.steps,
+        source: Some(source),
     })
+}
+
+/// The checked agents of `source` under `config` (a validated one): the layout's, mixed,
+/// then the listed agents, then the obstacles.
+pub(crate) fn agents(file: &str, source: &AgentSource, config: &SimConfig) -> Result<Vec<AgentSpec>, ScenarioError> {
+    let err = |(field, reason): Problem| ScenarioError::new(file, field, reason);
+    let dt = config.dt;
+    let body = &source.body;
+    let lim = limits(body, dt).map_err(err)?;
+    let mut agents = match &source.layout {
+        Some(l) => generate(l, body.radius, lim, dt).map_err(err)?,
+        None => Vec::new(),
+    };
+    let mix_seed = source.layout.as_ref().map_or(0, |l| l.seed);
+    apply_mix(&mut agents, &source.mix, mix_seed, body.speed_max, dt).map_err(err)?;
+    for (k, e) in source.agent.iter().enumerate() {
+        agents.push(entry(k, e, body.radius, lim).map_err(err)?);
+    }
+    for (k, o) in source.obstacle.iter().enumerate() {
+        agents.push(obstacle(k, o).map_err(err)?);
+    }
+    if agents.is_empty() {
+        return Err(ScenarioError::new(file, "layout", "the scenario has no agents (give [layout] or [[agent]])"));
+    }
+    // Every agent must be admissible as the simulation will check it.
+    for (i, spec) in agents.iter().enumerate() {
+        crate::admit::admit(config, i, spec.clone()).map_err(|e| ScenarioError::new(file, e.field, e.reason))?;
+    }
+    Ok(agents)
 }

@@ -32,7 +32,7 @@ pub struct TimeBisection {
 
 impl Default for TimeBisection {
     fn default() -> Self {
-        Self { max_slices: 4 }
+        Self { max_slices: 16 }
     }
 }
 

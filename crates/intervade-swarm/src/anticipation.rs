@@ -3,7 +3,7 @@
 //! `interval.anticipation` seconds (ORCA's time horizon, without its assumptions). Without
 //! it, goal-directed robots only slow down head-on and meet at contact distance.
 
-use super::Context;
+use crate::view::View;
 use intervade::model::min_distance_linear;
 use intervade::{Command, Vec3};
 
@@ -18,25 +18,24 @@ pub(crate) struct Anticipation {
 }
 
 impl Anticipation {
-    pub(crate) fn new(ctx: &Context, i: usize, shared: &[Option<Command>]) -> Self {
-        let a = &ctx.agents[i];
-        let keep = |r: f64| a.radius + r + ctx.config.interval.buffer;
+    pub(crate) fn new(view: &View) -> Self {
+        let keep = |r: f64| view.radius + r + view.config.interval.buffer;
         let mut others = Vec::new();
-        for &j in &ctx.near[i].movers {
-            let s = ctx.sense(i, j);
-            let v = shared[j].map_or(s.velocity, |c| c.velocity());
-            others.push((s.position, v, keep(ctx.agents[j].radius)));
+        for &k in &view.near.movers {
+            let s = &view.seen[k];
+            let v = view.shared(k).map_or(s.velocity, |c| c.velocity());
+            others.push((s.position, v, keep(s.radius)));
         }
-        for &j in &ctx.near[i].obstacles {
-            let (q, r) = super::obstacle_closest(&ctx.agents[j], a.state.position);
-            others.push((q, Vec3::ZERO, keep(r)));
+        for &k in &view.near.obstacles {
+            let o = &view.obstacles[k];
+            others.push((o.closest(view.centre), Vec3::ZERO, keep(o.radius)));
         }
-        let top = a.limits.speed_max;
+        let top = view.limits.speed_max;
         Self {
-            me: a.state.position,
-            preferred: ctx.preferred(i).velocity(),
+            me: view.centre,
+            preferred: view.preferred.velocity(),
             others,
-            horizon: ctx.config.interval.anticipation,
+            horizon: view.config.interval.anticipation,
             // A predicted full intrusion weighs as much as the largest change of velocity.
             weight: 4.0 * top * top,
         }

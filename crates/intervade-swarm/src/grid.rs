@@ -7,14 +7,14 @@ use std::collections::HashMap;
 type Cell = (i64, i64, i64);
 
 /// Points bucketed in cubic cells of side `cell`.
-pub(crate) struct Grid {
+pub struct Grid {
     cell: f64,
     buckets: HashMap<Cell, Vec<u32>>,
 }
 
 impl Grid {
     /// The grid of `points[i]` for `i` in `members`, cells of side `cell` (> 0).
-    pub(crate) fn build(points: &[Vec3], members: impl Iterator<Item = usize>, cell: f64) -> Self {
+    pub fn build(points: &[Vec3], members: impl Iterator<Item = usize>, cell: f64) -> Self {
         let cell = if cell.is_finite() && cell > 0.0 { cell } else { 1.0 };
         let mut buckets: HashMap<Cell, Vec<u32>> = HashMap::new();
         for i in members {
@@ -25,7 +25,7 @@ impl Grid {
 
     /// Calls `f` on every member in the cells that a ball of `radius` around `p` touches
     /// (a superset of the members within `radius`; the caller filters exactly).
-    pub(crate) fn for_each_near(&self, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
+    pub fn for_each_near(&self, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
         let lo = cell_of(p - Vec3::new(radius, radius, radius), self.cell);
         let hi = cell_of(p + Vec3::new(radius, radius, radius), self.cell);
         for x in lo.0..=hi.0 {

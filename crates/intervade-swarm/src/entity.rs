@@ -1,0 +1,99 @@
+//! What a swarm holds besides its cooperative agents: non-cooperative movers (with their
+//! declared limits or known paths) and static obstacles. Each has an [`Id`], unique in its
+//! swarm across agents, movers and obstacles.
+
+use crate::measured::Measured;
+use intervade::secondary::Obstacle as Shape;
+use intervade::{IBox3, Limits, Vec3};
+use serde::{Deserialize, Serialize};
+
+/// Identifier of an agent, mover or obstacle (unique in a swarm; never reused).
+pub type Id = u64;
+
+/// What a cooperative agent wants: a goal (the preferred velocity heads there at top
+/// speed, slowing so that its turning circle fits) or a preferred velocity, as in RVO2.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Target {
+    /// A position to reach.
+    Goal(Vec3),
+    /// A velocity to hold (m/s); zero brakes on the current heading.
+    Velocity(Vec3),
+}
+
+/// One timed waypoint of a predictable mover: time (s, the swarm's clock) and position.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimedPoint {
+    /// Time (s).
+    pub t: f64,
+    /// Position at that time.
+    pub position: Vec3,
+}
+
+/// How a non-cooperative mover may move.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MoverMotion {
+    /// Anything its declared limits allow, from its measured state.
+    Random {
+        /// Its state when measured.
+        state: Measured,
+        /// Its declared limits.
+        limits: Limits,
+    },
+    /// A constant velocity within a box, from a position box measured at `time`.
+    ConstantVelocity {
+        /// When the position was measured (s).
+        time: f64,
+        /// Position box at `time`.
+        position: IBox3,
+        /// Velocity box (m/s).
+        velocity: IBox3,
+    },
+    /// Straight segments between timed waypoints, followed within `tolerance` (m); still
+    /// before the first and after the last.
+    Waypoints {
+        /// The path, times increasing.
+        points: Vec<TimedPoint>,
+        /// Greatest distance from the path (m).
+        tolerance: f64,
+    },
+}
+
+/// A non-cooperative mover.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Mover {
+    /// Its id.
+    pub id: Id,
+    /// Body radius (m).
+    pub radius: f64,
+    /// How it may move.
+    pub motion: MoverMotion,
+}
+
+/// A static obstacle: a sphere (a point with a radius) or an axis-aligned box.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Obstacle {
+    /// Its id.
+    pub id: Id,
+    /// Point or box.
+    pub shape: Shape,
+    /// Added to the shape (m): a sphere's radius; 0 for a box.
+    pub radius: f64,
+}
+
+impl Obstacle {
+    /// Closest point of the obstacle's shape to `p`.
+    pub fn closest(&self, p: Vec3) -> Vec3 {
+        match self.shape {
+            Shape::Point(c) => c,
+            Shape::Aabb { min, max } => Vec3::new(p.x.clamp(min.x, max.x), p.y.clamp(min.y, max.y), p.z.clamp(min.z, max.z)),
+        }
+    }
+
+    /// Distance from `p` to its surface (negative inside a sphere, 0 inside a box).
+    pub fn surface_distance(&self, p: Vec3) -> f64 {
+        (self.closest(p) - p).norm() - self.radius
+    }
+}

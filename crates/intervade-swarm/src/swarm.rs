@@ -1,0 +1,301 @@
+//! The swarm façade, in RVO2's shape: add agents (→ id), movers and obstacles, set states and
+//! targets from outside, then `decide(now)` for everyone. It owns the broad phase, the
+//! priority rounds, the margins and the proposal; it does not move anything: the caller
+//! moves the robots (a simulator, a physics engine, real hardware) and sets their new states.
+//! Each round is the per-robot decision ([`Robot::decide_in_round`]) with every message of
+//! the earlier rounds delivered at once.
+
+use crate::config::{SwarmConfig, UndecidedModel};
+use crate::decision::AgentDecision;
+use crate::entity::{Id, Mover, MoverMotion, Obstacle, Target};
+use crate::error::SwarmError;
+use crate::grid::Grid;
+use crate::measured::{half_diagonal, Measured};
+use crate::message::Message;
+use crate::near::{pair_reach, Me};
+use crate::robot::{check_target, Robot, Surroundings};
+use crate::seen::{seen_message, seen_mover, Seen};
+use intervade::secondary::Obstacle as Shape;
+use intervade::Limits;
+use rayon::prelude::*;
+
+/// What a swarm holds under one id.
+#[derive(Clone, Debug)]
+enum Entity {
+    Agent(Box<Member>),
+    Mover(Mover),
+    Obstacle(Obstacle),
+    Removed,
+}
+
+#[derive(Clone, Debug)]
+struct Member {
+    robot: Robot,
+    state: Measured,
+}
+
+/// One decision step of the swarm.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Outcome {
+    /// Priority rounds used.
+    pub rounds: usize,
+    /// One decision per agent, by increasing id.
+    pub decisions: Vec<AgentDecision>,
+}
+
+/// A swarm of cooperative agents, with non-cooperative movers and obstacles.
+#[derive(Clone, Debug)]
+pub struct Swarm {
+    config: SwarmConfig,
+    entities: Vec<Entity>,
+    outcome: Outcome,
+}
+
+impl Swarm {
+    /// An empty swarm (the settings are validated).
+    pub fn new(config: SwarmConfig) -> Result<Self, SwarmError> {
+        config.validate()?;
+        Ok(Self { config, entities: Vec::new(), outcome: Outcome::default() })
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &SwarmConfig {
+        &self.config
+    }
+
+    fn next_id(&self) -> Id {
+        self.entities.len() as Id
+    }
+
+    fn field(id: Id, what: &str) -> String {
+        format!("agents[{id}].{what}")
+    }
+
+    /// Adds a cooperative agent: body radius, declared limits, measured state, target.
+    pub fn add_agent(&mut self, radius: f64, limits: Limits, state: Measured, target: Target) -> Result<Id, SwarmError> {
+        let id = self.next_id();
+        let at = |e: SwarmError| SwarmError::new(Self::field(id, &e.field), e.reason);
+        let robot = Robot::new(id, radius, limits, target, self.config).map_err(at)?;
+        state.validate("state").map_err(at)?;
+        self.entities.push(Entity::Agent(Box::new(Member { robot, state })));
+        Ok(id)
+    }
+
+    /// Adds a non-cooperative mover.
+    pub fn add_mover(&mut self, radius: f64, motion: MoverMotion) -> Result<Id, SwarmError> {
+        let id = self.next_id();
+        let mover = Mover { id, radius, motion };
+        check_mover(&mover)?;
+        self.entities.push(Entity::Mover(mover));
+        Ok(id)
+    }
+
+    /// Adds a static obstacle: a sphere (a point and its radius) or a box (radius 0).
+    pub fn add_obstacle(&mut self, shape: Shape, radius: f64) -> Result<Id, SwarmError> {
+        let id = self.next_id();
+        crate::config_check::non_negative(&Self::field(id, "radius"), radius)?;
+        shape.validate().map_err(|e| SwarmError::core(&format!("agents[{id}]"), e))?;
+        self.entities.push(Entity::Obstacle(Obstacle { id, shape, radius }));
+        Ok(id)
+    }
+
+    /// Removes an agent, mover or obstacle (its id is not reused).
+    pub fn remove(&mut self, id: Id) -> Result<(), SwarmError> {
+        let slot = self.slot(id)?;
+        *slot = Entity::Removed;
+        Ok(())
+    }
+
+    fn slot(&mut self, id: Id) -> Result<&mut Entity, SwarmError> {
+        match self.entities.get_mut(id as usize) {
+            Some(Entity::Removed) | None => Err(SwarmError::new(format!("agents[{id}]"), "no such agent, mover or obstacle")),
+            Some(e) => Ok(e),
+        }
+    }
+
+    fn member(&mut self, id: Id) -> Result<&mut Member, SwarmError> {
+        match self.slot(id)? {
+            Entity::Agent(m) => Ok(m),
+            _ => Err(SwarmError::new(format!("agents[{id}]"), "is not a cooperative agent")),
+        }
+    }
+
+    /// Sets an agent's measured state (each quantity may be an interval).
+    pub fn set_state(&mut self, id: Id, state: Measured) -> Result<(), SwarmError> {
+        state.validate(&Self::field(id, "state"))?;
+        self.member(id)?.state = state;
+        Ok(())
+    }
+
+    /// Sets an agent's target (a goal, or a preferred velocity).
+    pub fn set_target(&mut self, id: Id, target: Target) -> Result<(), SwarmError> {
+        check_target(&target).map_err(|e| SwarmError::new(Self::field(id, &e.field), e.reason))?;
+        self.member(id)?.robot.target = target;
+        Ok(())
+    }
+
+    /// Replaces a mover's motion (its new measurement, or a new path).
+    pub fn set_mover_motion(&mut self, id: Id, motion: MoverMotion) -> Result<(), SwarmError> {
+        let Entity::Mover(m) = self.slot(id)? else {
+            return Err(SwarmError::new(format!("agents[{id}]"), "is not a mover"));
+        };
+        let mover = Mover { motion, ..m.clone() };
+        check_mover(&mover)?;
+        *m = mover;
+        Ok(())
+    }
+
+    /// The agent's robot (id, radius, limits, target) and its state.
+    pub fn agent(&self, id: Id) -> Option<(&Robot, &Measured)> {
+        match self.entities.get(id as usize) {
+            Some(Entity::Agent(m)) => Some((&m.robot, &m.state)),
+            _ => None,
+        }
+    }
+
+    /// The ids of the cooperative agents, increasing.
+    pub fn agent_ids(&self) -> impl Iterator<Item = Id> + '_ {
+        self.entities.iter().enumerate().filter(|(_, e)| matches!(e, Entity::Agent(_))).map(|(i, _)| i as Id)
+    }
+
+    /// The last decision step's outcome.
+    pub fn outcome(&self) -> &Outcome {
+        &self.outcome
+    }
+
+    /// Decides every agent's command for the step starting at `now`.
+    pub fn decide(&mut self, now: f64) -> Result<&Outcome, SwarmError> {
+        crate::config_check::finite("now", now)?;
+        let members: Vec<&Member> = self.entities.iter().filter_map(|e| if let Entity::Agent(m) = e { Some(&**m) } else { None }).collect();
+        let movers: Vec<&Mover> = self.entities.iter().filter_map(|e| if let Entity::Mover(m) = e { Some(m) } else { None }).collect();
+        let obstacles: Vec<Obstacle> = self.entities.iter().filter_map(|e| if let Entity::Obstacle(o) = e { Some(*o) } else { None }).collect();
+        let c = &self.config;
+        let mut board: Vec<Message> = members.iter().map(|m| m.robot.announce(&m.state)).collect();
+        let candidates = broad_phase(c, &members, &board, &movers, now);
+        let own: Vec<Measured> = members.iter().map(|m| m.state).collect();
+        let around = |board: &[Message], k: usize| -> (Vec<Message>, Vec<Mover>) {
+            let (msgs, movs) = &candidates[k];
+            (msgs.iter().map(|&j| board[j]).collect(), movs.iter().map(|&j| movers[j].clone()).collect())
+        };
+        let waiting: Vec<Vec<usize>> = (0..members.len())
+            .into_par_iter()
+            .map(|k| {
+                let (msgs, movs) = around(&board, k);
+                let s = Surroundings { messages: &msgs, movers: &movs, obstacles: &obstacles };
+                let ids = members[k].robot.waiting_for(&own[k], &s, now).unwrap_or_default();
+                ids.iter().filter_map(|id| candidates[k].0.iter().copied().find(|&j| members[j].robot.id == *id)).collect()
+            })
+            .collect();
+        let yielding = c.undecided == UndecidedModel::Yield;
+        let mut results: Vec<Option<Result<AgentDecision, SwarmError>>> = vec![None; members.len()];
+        let (round_of, rounds) = crate::rounds::rounds(
+            &mut board,
+            &waiting,
+            c.max_rounds,
+            |board, k, last| {
+                let (msgs, movs) = around(board, k);
+                let s = Surroundings { messages: &msgs, movers: &movs, obstacles: &obstacles };
+                members[k].robot.decide_in_round(&own[k], &s, now, yielding && !last)
+            },
+            |board, k, out| match out {
+                Ok((d, m)) => {
+                    board[k] = m;
+                    results[k] = Some(Ok(d));
+                }
+                Err(e) => results[k] = Some(Err(e)),
+            },
+        );
+        let mut decisions = Vec::with_capacity(results.len());
+        for (k, r) in results.into_iter().enumerate() {
+            let mut d = r.expect("every agent decides in some round")?;
+            d.round = round_of[k];
+            decisions.push(d);
+        }
+        self.outcome = Outcome { rounds, decisions };
+        Ok(&self.outcome)
+    }
+}
+
+/// Per agent, the agents and movers its broad phase may keep: those in the grid cells
+/// around it, a superset of every pair that can interact or be within sensing range.
+fn broad_phase(c: &SwarmConfig, members: &[&Member], board: &[Message], movers: &[&Mover], now: f64) -> Vec<(Vec<usize>, Vec<usize>)> {
+    let seen: Vec<Seen> = board
+        .iter()
+        .enumerate()
+        .map(|(k, m)| seen_message(k, m, now))
+        .chain(movers.iter().enumerate().map(|(k, m)| seen_mover(k, m, now, c.dt)))
+        .collect();
+    let points: Vec<_> = seen.iter().map(|s| s.position_box.mid()).collect();
+    let fold = |f: fn(&Seen) -> f64| seen.iter().map(f).fold(0.0, f64::max);
+    let (r_max, s_max, spread_max) = (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| half_diagonal(&s.position_box)));
+    let me = |k: usize| {
+        let m = members[k];
+        Me { radius: m.robot.radius, speed_bound: m.robot.limits.speed_max, position_box: seen[k].position_box, spread: half_diagonal(&seen[k].position_box) }
+    };
+    // Estimates farther apart than this are neither interacting nor within sensing range.
+    let query = |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max).max(c.sensing_range) * (1.0 + 1e-9);
+    let widest = (0..members.len()).map(|k| query(&me(k))).fold(c.sensing_range, f64::max);
+    let grid = Grid::build(&points, 0..points.len(), widest);
+    let n = members.len();
+    (0..n)
+        .into_par_iter()
+        .map(|k| {
+            let (mut msgs, mut movs) = (Vec::new(), Vec::new());
+            grid.for_each_near(points[k], query(&me(k)), |j| {
+                if j == k {
+                } else if j < n {
+                    msgs.push(j);
+                } else {
+                    movs.push(j - n);
+                }
+            });
+            (msgs, movs)
+        })
+        .collect()
+}
+
+fn check_mover(m: &Mover) -> Result<(), SwarmError> {
+    let at = |f: &str| format!("agents[{}].{f}", m.id);
+    crate::config_check::non_negative(&at("radius"), m.radius)?;
+    match &m.motion {
+        MoverMotion::Random { state, limits } => {
+            state.validate(&at("state"))?;
+            limits.validate().map_err(|e| SwarmError::core(&format!("agents[{}]", m.id), e))
+        }
+        MoverMotion::ConstantVelocity { time, position, velocity } => {
+            crate::config_check::finite(&at("time"), *time)?;
+            check_box(&at("position"), position)?;
+            check_box(&at("velocity"), velocity)
+        }
+        MoverMotion::Waypoints { points, tolerance } => check_waypoints(&at("waypoints"), points, *tolerance),
+    }
+}
+
+fn check_waypoints(field: &str, points: &[crate::TimedPoint], tolerance: f64) -> Result<(), SwarmError> {
+    crate::config_check::non_negative(&format!("{field}.tolerance"), tolerance)?;
+    if points.is_empty() {
+        return Err(SwarmError::new(field, "must not be empty"));
+    }
+    for (k, w) in points.iter().enumerate() {
+        if !w.position.is_finite() {
+            return Err(SwarmError::new(format!("{field}[{k}].position"), "must be finite (not NaN or infinite)"));
+        }
+        crate::config_check::finite(&format!("{field}[{k}].t"), w.t)?;
+        if k > 0 && w.t <= points[k - 1].t {
+            return Err(SwarmError::new(format!("{field}[{k}].t"), "must be strictly increasing"));
+        }
+    }
+    Ok(())
+}
+
+fn check_box(field: &str, b: &intervade::IBox3) -> Result<(), SwarmError> {
+    for (axis, i) in [("x", b.x), ("y", b.y), ("z", b.z)] {
+        if !(i.lo.is_finite() && i.hi.is_finite()) {
+            return Err(SwarmError::new(format!("{field}.{axis}"), "must be finite (not NaN or infinite)"));
+        }
+        if i.lo > i.hi {
+            return Err(SwarmError::new(format!("{field}.{axis}"), "must not be empty (lo <= hi)"));
+        }
+    }
+    Ok(())
+}
