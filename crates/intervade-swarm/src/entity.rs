@@ -4,14 +4,15 @@
 
 use crate::measured::Measured;
 use intervade::secondary::Obstacle as Shape;
-use intervade::{IBox3, Limits, Vec3};
+use intervade::{Command, IBox3, Limits, Vec3};
 use serde::{Deserialize, Serialize};
 
 /// Identifier of an agent, mover or obstacle (unique in a swarm; never reused).
 pub type Id = u64;
 
 /// What a cooperative agent wants: a goal (the preferred velocity heads there at top
-/// speed, slowing so that its turning circle fits) or a preferred velocity, as in RVO2.
+/// speed, slowing so that its turning circle fits), a preferred velocity, as in RVO2, or a
+/// preferred command.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Target {
@@ -19,6 +20,8 @@ pub enum Target {
     Goal(Vec3),
     /// A velocity to hold (m/s); zero brakes on the current heading.
     Velocity(Vec3),
+    /// A command (speed, yaw, pitch) to take.
+    Command(Command),
 }
 
 /// One timed waypoint of a predictable mover: time (s, the swarm's clock) and position.

@@ -14,5 +14,6 @@ pub(crate) fn preferred(target: &Target, position: Vec3, heading: (f64, f64), li
         }
         Target::Velocity(v) if v.norm() > 0.0 => Command::from_velocity(v),
         Target::Velocity(_) => Command::new(0.0, heading.0, heading.1),
+        Target::Command(c) => c,
     }
 }

@@ -298,8 +298,9 @@ fn narrowed(limits: &Limits, s: &SensedState, dt: f64) -> Result<Limits, SwarmEr
 
 pub(crate) fn check_target(target: &Target) -> Result<(), SwarmError> {
     let (field, v) = match target {
-        Target::Goal(v) => ("goal", v),
-        Target::Velocity(v) => ("preferred_velocity", v),
+        Target::Goal(v) => ("goal", *v),
+        Target::Velocity(v) => ("preferred_velocity", *v),
+        Target::Command(c) => ("preferred_command", intervade::Vec3::new(c.speed, c.yaw, c.pitch)),
     };
     if !v.is_finite() {
         return Err(SwarmError::new(field, "must be finite (not NaN or infinite)"));
