@@ -34,7 +34,9 @@
 //! deterministic for a given seed whatever the thread count: random streams are keyed by
 //! (seed, agent, step), parallel results are collected in agent order. ORCA's velocity is
 //! clamped to the vehicle's limits (speed range, acceleration, turn rates) after ORCA
-//! chose it: see `methods/orca.rs` and `docs/methods.md`.
+//! chose it: see `crates/intervade-swarm/src/orca.rs` and `crates/intervade-sim/docs/methods.md`.
+//! Every decision is the swarm façade's (`intervade_swarm::Swarm`, `docs/swarm.md`): the
+//! simulator senses, moves and accounts; it does not decide.
 
 // The workspace lints ask for core/alloc paths where they exist (the core is no_std).
 extern crate alloc;

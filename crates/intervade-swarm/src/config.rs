@@ -104,7 +104,7 @@ pub struct IntervalParams {
     pub preference: Preference,
     /// What a decision assumes of its agent after the step (`intervade::Continuation`); with
     /// `brake`, cooperative neighbours are taken to brake after their step too (the
-    /// protocol's contingency, `docs/cooperative.md`).
+    /// protocol's contingency, `docs/swarm.md`).
     pub continuation: Continuation,
 }
 
@@ -260,7 +260,7 @@ impl SwarmConfig {
 }
 
 /// How a cooperative agent models the cooperative neighbours that decide after it in the
-/// same step (`docs/cooperative.md`).
+/// same step (`docs/swarm.md`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum UndecidedModel {

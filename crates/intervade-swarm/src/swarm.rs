@@ -241,8 +241,9 @@ fn broad_phase(c: &SwarmConfig, members: &[&Member], board: &[Message], movers: 
         .into_par_iter()
         .map(|k| {
             let (mut msgs, mut movs) = (Vec::new(), Vec::new());
-            grid.for_each_near(points[k], query(&me(k)), |j| {
-                if j == k {
+            let radius = query(&me(k));
+            grid.for_each_near(points[k], radius, |j| {
+                if j == k || (points[j] - points[k]).norm() > radius {
                 } else if j < n {
                     msgs.push(j);
                 } else {
