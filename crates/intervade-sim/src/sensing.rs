@@ -75,15 +75,23 @@ pub(crate) struct MoverReading {
 }
 
 /// Senses `target` (with `limits`) at `step`.
-
-pub(crate) fn sense_mover(history: &History, noise: &Noise, seed: u64, step: usize, target: usize, limits: &Limits, dt: f64) -> MoverReading {
+pub(crate) fn sense_mover(
+    history: &History,
+    noise: &Noise,
+    seed: u64,
+    step: usize,
+    target: usize,
+    limits: &Limits,
+    dt: f64,
+) -> MoverReading {
     let (states, age) = history.at(noise.delay_steps);
     let s = states[target];
     let measured_at = step - age;
     let (dp, dv) = jitter(noise, seed, target, measured_at);
     let p = s.position + dp;
     let v = Command::new(s.speed, s.yaw, s.pitch).velocity() + dv;
-    let mut state = if noise.velocity > 0.0 { from_velocity_box(v, noise.velocity, limits) } else { SensedState::exact(&s) };
+    let mut state =
+        if noise.velocity > 0.0 { from_velocity_box(v, noise.velocity, limits) } else { SensedState::exact(&s) };
     // A speed beyond its declared range is not possible: the measurement is clipped to it.
     let speeds = Interval::new_unchecked(limits.speed_min, limits.speed_max.max(limits.speed_min));
     state.speed = state.speed.intersect(speeds).unwrap_or(state.speed);

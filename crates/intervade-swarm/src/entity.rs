@@ -91,7 +91,9 @@ impl Obstacle {
     pub fn closest(&self, p: Vec3) -> Vec3 {
         match self.shape {
             Shape::Point(c) => c,
-            Shape::Aabb { min, max } => Vec3::new(p.x.clamp(min.x, max.x), p.y.clamp(min.y, max.y), p.z.clamp(min.z, max.z)),
+            Shape::Aabb { min, max } => {
+                Vec3::new(p.x.clamp(min.x, max.x), p.y.clamp(min.y, max.y), p.z.clamp(min.z, max.z))
+            }
         }
     }
 

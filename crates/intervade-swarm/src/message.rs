@@ -50,7 +50,8 @@ impl Message {
         self.limits.validate().map_err(|e| crate::SwarmError::core(field, e))?;
         self.state.validate(&format!("{field}.state"))?;
         if let Some(c) = self.command {
-            Command::checked(c.speed, c.yaw, c.pitch).map_err(|e| crate::SwarmError::new(format!("{field}.command"), e.reason))?;
+            Command::checked(c.speed, c.yaw, c.pitch)
+                .map_err(|e| crate::SwarmError::new(format!("{field}.command"), e.reason))?;
         }
         Ok(())
     }

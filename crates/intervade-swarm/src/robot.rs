@@ -107,7 +107,12 @@ impl Robot {
     /// Decides at `now` from its own state and its surroundings: the decision and the message
     /// to send. Lower-priority neighbours that have not decided are taken as yielding when
     /// `config.undecided` is `yield`.
-    pub fn decide(&self, own: &Measured, around: &Surroundings, now: f64) -> Result<(AgentDecision, Message), SwarmError> {
+    pub fn decide(
+        &self,
+        own: &Measured,
+        around: &Surroundings,
+        now: f64,
+    ) -> Result<(AgentDecision, Message), SwarmError> {
         let yielding = self.config.undecided == crate::config::UndecidedModel::Yield;
         self.decide_in_round(own, around, now, yielding)
     }
@@ -188,12 +193,14 @@ impl Robot {
             Preference::Goal => view.preferred,
             Preference::Orca => clamp_velocity(agent, crate::orca::velocity(view, c.interval.buffer), c.dt),
         };
-        let anticipate =
-            c.interval.anticipation > 0.0 && config.strategy == Strategy::GoalDirected && c.interval.preference == Preference::Goal;
+        let anticipate = c.interval.anticipation > 0.0
+            && config.strategy == Strategy::GoalDirected
+            && c.interval.preference == Preference::Goal;
         let look_ahead = anticipate.then(|| Anticipation::new(view));
         let cost = look_ahead.as_ref().map(|a| move |x: &Command| a.cost(x));
         let cost = cost.as_ref().map(|f| f as &dyn Fn(&Command) -> f64);
-        let (secondaries, against) = crate::secondaries::secondaries(view, priority, assume_yield, &paths, movers, c.interval.buffer)?;
+        let (secondaries, against) =
+            crate::secondaries::secondaries(view, priority, assume_yield, &paths, movers, c.interval.buffer)?;
         let n = secondaries.len();
         let boxes = if c.method == MethodKind::Paving { c.interval.max_boxes } else { 0 };
         let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
@@ -206,7 +213,8 @@ impl Robot {
         let mut tests = d.tests;
         if d.fallback.is_some() && c.interval.buffer > 0.0 {
             let (secondaries, _) = crate::secondaries::secondaries(view, priority, assume_yield, &paths, movers, 0.0)?;
-            let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
+            let buffers =
+                Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
             d = intervade::decide_with(agent, &preferred, &secondaries, &config, buffers, cost)
                 .map_err(|e| SwarmError::core(&field(), e))?;
             tests += d.tests;

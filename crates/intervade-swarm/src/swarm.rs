@@ -72,7 +72,13 @@ impl Swarm {
     }
 
     /// Adds a cooperative agent: body radius, declared limits, measured state, target.
-    pub fn add_agent(&mut self, radius: f64, limits: Limits, state: Measured, target: Target) -> Result<Id, SwarmError> {
+    pub fn add_agent(
+        &mut self,
+        radius: f64,
+        limits: Limits,
+        state: Measured,
+        target: Target,
+    ) -> Result<Id, SwarmError> {
         let id = self.next_id();
         let at = |e: SwarmError| SwarmError::new(Self::field(id, &e.field), e.reason);
         let robot = Robot::new(id, radius, limits, target, self.config).map_err(at)?;
@@ -108,7 +114,9 @@ impl Swarm {
 
     fn slot(&mut self, id: Id) -> Result<&mut Entity, SwarmError> {
         match self.entities.get_mut(id as usize) {
-            Some(Entity::Removed) | None => Err(SwarmError::new(format!("agents[{id}]"), "no such agent, mover or obstacle")),
+            Some(Entity::Removed) | None => {
+                Err(SwarmError::new(format!("agents[{id}]"), "no such agent, mover or obstacle"))
+            }
             Some(e) => Ok(e),
         }
     }
@@ -166,9 +174,12 @@ impl Swarm {
     /// Decides every agent's command for the step starting at `now`.
     pub fn decide(&mut self, now: f64) -> Result<&Outcome, SwarmError> {
         crate::config_check::finite("now", now)?;
-        let members: Vec<&Member> = self.entities.iter().filter_map(|e| if let Entity::Agent(m) = e { Some(&**m) } else { None }).collect();
-        let movers: Vec<&Mover> = self.entities.iter().filter_map(|e| if let Entity::Mover(m) = e { Some(m) } else { None }).collect();
-        let obstacles: Vec<Obstacle> = self.entities.iter().filter_map(|e| if let Entity::Obstacle(o) = e { Some(*o) } else { None }).collect();
+        let members: Vec<&Member> =
+            self.entities.iter().filter_map(|e| if let Entity::Agent(m) = e { Some(&**m) } else { None }).collect();
+        let movers: Vec<&Mover> =
+            self.entities.iter().filter_map(|e| if let Entity::Mover(m) = e { Some(m) } else { None }).collect();
+        let obstacles: Vec<Obstacle> =
+            self.entities.iter().filter_map(|e| if let Entity::Obstacle(o) = e { Some(*o) } else { None }).collect();
         let c = &self.config;
         let mut board: Vec<Message> = members.iter().map(|m| m.robot.announce(&m.state)).collect();
         let candidates = broad_phase(c, &members, &board, &movers, now);
@@ -183,7 +194,9 @@ impl Swarm {
                 let (msgs, movs) = around(&board, k);
                 let s = Surroundings { messages: &msgs, movers: &movs, obstacles: &obstacles };
                 let ids = members[k].robot.waiting_for(&own[k], &s, now).unwrap_or_default();
-                ids.iter().filter_map(|id| candidates[k].0.iter().copied().find(|&j| members[j].robot.id == *id)).collect()
+                ids.iter()
+                    .filter_map(|id| candidates[k].0.iter().copied().find(|&j| members[j].robot.id == *id))
+                    .collect()
             })
             .collect();
         let yielding = c.undecided == UndecidedModel::Yield;
@@ -218,7 +231,13 @@ impl Swarm {
 
 /// Per agent, the agents and movers its broad phase may keep: those in the grid cells
 /// around it, a superset of every pair that can interact or be within sensing range.
-fn broad_phase(c: &SwarmConfig, members: &[&Member], board: &[Message], movers: &[&Mover], now: f64) -> Vec<(Vec<usize>, Vec<usize>)> {
+fn broad_phase(
+    c: &SwarmConfig,
+    members: &[&Member],
+    board: &[Message],
+    movers: &[&Mover],
+    now: f64,
+) -> Vec<(Vec<usize>, Vec<usize>)> {
     let seen: Vec<Seen> = board
         .iter()
         .enumerate()
@@ -227,13 +246,20 @@ fn broad_phase(c: &SwarmConfig, members: &[&Member], board: &[Message], movers: 
         .collect();
     let points: Vec<_> = seen.iter().map(|s| s.position_box.mid()).collect();
     let fold = |f: fn(&Seen) -> f64| seen.iter().map(f).fold(0.0, f64::max);
-    let (r_max, s_max, spread_max) = (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| half_diagonal(&s.position_box)));
+    let (r_max, s_max, spread_max) =
+        (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| half_diagonal(&s.position_box)));
     let me = |k: usize| {
         let m = members[k];
-        Me { radius: m.robot.radius, speed_bound: m.robot.limits.speed_max, position_box: seen[k].position_box, spread: half_diagonal(&seen[k].position_box) }
+        Me {
+            radius: m.robot.radius,
+            speed_bound: m.robot.limits.speed_max,
+            position_box: seen[k].position_box,
+            spread: half_diagonal(&seen[k].position_box),
+        }
     };
     // Estimates farther apart than this are neither interacting nor within sensing range.
-    let query = |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max).max(c.sensing_range) * (1.0 + 1e-9);
+    let query =
+        |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max).max(c.sensing_range) * (1.0 + 1e-9);
     let widest = (0..members.len()).map(|k| query(&me(k))).fold(c.sensing_range, f64::max);
     let grid = Grid::build(&points, 0..points.len(), widest);
     let n = members.len();

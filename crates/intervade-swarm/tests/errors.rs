@@ -38,12 +38,18 @@ fn agents_movers_and_obstacles_are_checked() {
     let goal = Target::Goal(Vec3::new(1.0, 0.0, 0.0));
     assert_eq!(field_of(s.add_agent(-0.5, l, at(0.0), goal)), "agents[0].radius");
     assert_eq!(field_of(s.add_agent(0.5, l, at(f64::NAN), goal)), "agents[0].state.sensed.position.x");
-    assert_eq!(field_of(s.add_agent(0.5, l, at(0.0), Target::Goal(Vec3::new(f64::INFINITY, 0.0, 0.0)))), "agents[0].goal");
+    assert_eq!(
+        field_of(s.add_agent(0.5, l, at(0.0), Target::Goal(Vec3::new(f64::INFINITY, 0.0, 0.0)))),
+        "agents[0].goal"
+    );
     let a = s.add_agent(0.5, l, at(0.0), goal).unwrap();
     let empty = MoverMotion::Waypoints { points: Vec::new(), tolerance: 0.0 };
     assert_eq!(field_of(s.add_mover(0.1, empty)), "agents[1].waypoints");
     let backwards = vec![TimedPoint { t: 1.0, position: Vec3::ZERO }, TimedPoint { t: 0.5, position: Vec3::ZERO }];
-    assert_eq!(field_of(s.add_mover(0.1, MoverMotion::Waypoints { points: backwards, tolerance: 0.0 })), "agents[1].waypoints[1].t");
+    assert_eq!(
+        field_of(s.add_mover(0.1, MoverMotion::Waypoints { points: backwards, tolerance: 0.0 })),
+        "agents[1].waypoints[1].t"
+    );
     let inverted = IBox3::new(Interval::new_unchecked(1.0, 0.0), Interval::point(0.0), Interval::point(0.0));
     let cv = MoverMotion::ConstantVelocity { time: 0.0, position: inverted, velocity: IBox3::ZERO };
     assert_eq!(field_of(s.add_mover(0.1, cv)), "agents[1].position.x");
@@ -59,7 +65,14 @@ fn agents_movers_and_obstacles_are_checked() {
 
 #[test]
 fn an_own_state_too_uncertain_to_command_is_refused() {
-    let r = Robot::new(0, 0.5, intervade::Limits { accel_max: 1.0, ..holonomic(1.0, 0.125) }, Target::Goal(Vec3::ZERO), SwarmConfig::default()).unwrap();
+    let r = Robot::new(
+        0,
+        0.5,
+        intervade::Limits { accel_max: 1.0, ..holonomic(1.0, 0.125) },
+        Target::Goal(Vec3::ZERO),
+        SwarmConfig::default(),
+    )
+    .unwrap();
     let mut own = at(3.0);
     // Wider than the 2·accel_max·dt = 0.25 m/s one step can span: no command is admissible from every speed.
     own.state = SensedState { speed: Interval::new_unchecked(0.0, 0.5), ..own.state };

@@ -17,7 +17,10 @@ enum Network {
     OneStepLate,
     /// Each message to each receiver: dropped with probability `drop`, else one step late
     /// with probability `late`, else at once.
-    Lossy { drop: f64, late: f64 },
+    Lossy {
+        drop: f64,
+        late: f64,
+    },
 }
 
 /// Every robot's latest message from every other (by stamp), and the messages in flight.
@@ -72,8 +75,11 @@ fn run(mode: Network) -> Tally {
     let mut bodies = Bodies::new(start, goal.clone(), 0.4);
     let config = SwarmConfig { dt: DT, horizon: DT, seed: 5, ..SwarmConfig::default() };
     let limits = holonomic(1.0, DT);
-    let robots: Vec<Robot> =
-        goal.iter().enumerate().map(|(i, g)| Robot::new(i as u64, 0.4, limits, Target::Goal(*g), config).unwrap()).collect();
+    let robots: Vec<Robot> = goal
+        .iter()
+        .enumerate()
+        .map(|(i, g)| Robot::new(i as u64, 0.4, limits, Target::Goal(*g), config).unwrap())
+        .collect();
     let mut net = Net { inbox: vec![vec![None; n]; n], in_flight: Vec::new(), mode, dice: Noise::new(99) };
     // The hand-shake: everyone hears from everyone once before the start.
     for (r, i) in robots.iter().zip(0..) {
@@ -128,7 +134,10 @@ fn late_and_missing_messages_never_break_a_proof() {
         Network::Lossy { drop: 0.3, late: 0.2 },
     ] {
         let t = run(mode);
-        println!("| {mode:?} | {} | {} | {} | {}/30 | {:.2} |", t.contacts, t.violations, t.fallbacks, t.reached, t.makespan);
+        println!(
+            "| {mode:?} | {} | {} | {} | {}/30 | {:.2} |",
+            t.contacts, t.violations, t.fallbacks, t.reached, t.makespan
+        );
         assert_eq!(t.violations, 0, "{mode:?}: {t:?}");
         if matches!(mode, Network::AtOnce) {
             assert_eq!((t.contacts, t.reached), (0, 30), "{t:?}");

@@ -16,10 +16,19 @@ const DT: f64 = 0.125;
 
 /// The rounds run by hand: each robot decides once every neighbour it waits for has decided,
 /// reading every message published in the earlier rounds.
-fn by_hand(robots: &[Robot], own: &[Measured], movers: &[Mover], obstacles: &[Obstacle], now: f64) -> (Vec<AgentDecision>, usize) {
+fn by_hand(
+    robots: &[Robot],
+    own: &[Measured],
+    movers: &[Mover],
+    obstacles: &[Obstacle],
+    now: f64,
+) -> (Vec<AgentDecision>, usize) {
     let mut board: Vec<Message> = robots.iter().zip(own).map(|(r, m)| r.announce(m)).collect();
-    let waiting: Vec<Vec<u64>> =
-        robots.iter().zip(own).map(|(r, m)| r.waiting_for(m, &around(&board, movers, obstacles), now).unwrap()).collect();
+    let waiting: Vec<Vec<u64>> = robots
+        .iter()
+        .zip(own)
+        .map(|(r, m)| r.waiting_for(m, &around(&board, movers, obstacles), now).unwrap())
+        .collect();
     let max_rounds = robots[0].config().max_rounds;
     let mut out: Vec<Option<AgentDecision>> = vec![None; robots.len()];
     let mut rounds = 0;
@@ -29,8 +38,10 @@ fn by_hand(robots: &[Robot], own: &[Measured], movers: &[Mover], obstacles: &[Ob
         let ready: Vec<usize> = (0..robots.len())
             .filter(|&k| out[k].is_none() && (last || waiting[k].iter().all(|id| out[*id as usize].is_some())))
             .collect();
-        let decided: Vec<_> =
-            ready.iter().map(|&k| robots[k].decide_in_round(&own[k], &around(&board, movers, obstacles), now, !last).unwrap()).collect();
+        let decided: Vec<_> = ready
+            .iter()
+            .map(|&k| robots[k].decide_in_round(&own[k], &around(&board, movers, obstacles), now, !last).unwrap())
+            .collect();
         for (k, (mut d, m)) in ready.into_iter().zip(decided) {
             d.round = rounds;
             board[k] = m;
@@ -47,7 +58,8 @@ fn around<'a>(messages: &'a [Message], movers: &'a [Mover], obstacles: &'a [Obst
 fn same(a: &AgentDecision, b: &AgentDecision) -> bool {
     let bits = |c: &intervade::Command| (c.speed.to_bits(), c.yaw.to_bits(), c.pitch.to_bits());
     bits(&a.command) == bits(&b.command)
-        && (a.id, a.proved_free, a.fallback, a.round, a.capped, a.tests) == (b.id, b.proved_free, b.fallback, b.round, b.capped, b.tests)
+        && (a.id, a.proved_free, a.fallback, a.round, a.capped, a.tests)
+            == (b.id, b.proved_free, b.fallback, b.round, b.capped, b.tests)
         && a.against == b.against
 }
 
@@ -61,7 +73,11 @@ fn per_robot_rounds_equal_the_facade() {
     let limits = holonomic(1.0, DT);
     let mut swarm = Swarm::new(config).unwrap();
     let mut noise = Noise::new(11);
-    let robots: Vec<Robot> = goal.iter().enumerate().map(|(i, g)| Robot::new(i as u64, 0.5, limits, Target::Goal(*g), config).unwrap()).collect();
+    let robots: Vec<Robot> = goal
+        .iter()
+        .enumerate()
+        .map(|(i, g)| Robot::new(i as u64, 0.5, limits, Target::Goal(*g), config).unwrap())
+        .collect();
     for (i, g) in goal.iter().enumerate() {
         swarm.add_agent(0.5, limits, bodies.measured(i, 0.0, 0.01, &mut noise), Target::Goal(*g)).unwrap();
     }

@@ -69,7 +69,11 @@ pub struct Tally {
 impl Bodies {
     pub fn new(start: Vec<Vec3>, goal: Vec<Vec3>, radius: f64) -> Self {
         let n = start.len();
-        let command = start.iter().zip(&goal).map(|(p, g)| Command::new(0.0, Command::toward(*p, *g, 1.0, 1.0).yaw, 0.0)).collect();
+        let command = start
+            .iter()
+            .zip(&goal)
+            .map(|(p, g)| Command::new(0.0, Command::toward(*p, *g, 1.0, 1.0).yaw, 0.0))
+            .collect();
         Self { position: start, command, goal, radius, reached_at: vec![None; n] }
     }
 
@@ -87,7 +91,9 @@ impl Bodies {
             let p = self.position[i];
             let (x, y, z) = (p.x + bound * noise.next(), p.y + bound * noise.next(), p.z + bound * noise.next());
             // The slack covers the rounding of the measurement's arithmetic.
-            let w = |c: f64| Interval::new_unchecked(c - bound - 1e-9 * (1.0 + c.abs()), c + bound + 1e-9 * (1.0 + c.abs()));
+            let w = |c: f64| {
+                Interval::new_unchecked(c - bound - 1e-9 * (1.0 + c.abs()), c + bound + 1e-9 * (1.0 + c.abs()))
+            };
             m.state = SensedState { position: IBox3::new(w(x), w(y), w(z)), ..m.state };
         }
         m
