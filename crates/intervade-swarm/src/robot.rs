@@ -280,10 +280,11 @@ impl Robot {
 }
 
 /// Limits whose admissible box around the state's centre lies in that of every state of
-/// the box: each rate less half the interval's width per step.
+/// the box: each rate less half the interval's width per step. A rate that reaches the whole
+/// range in one step (every speed, every heading, every pitch) needs no narrowing.
 fn narrowed(limits: &Limits, s: &SensedState, dt: f64) -> Result<Limits, SwarmError> {
-    let shrink = |rate: f64, width: f64, field: &str, limit: &str| {
-        if width == 0.0 {
+    let shrink = |rate: f64, width: f64, whole: f64, field: &str, limit: &str| {
+        if width == 0.0 || rate * dt >= whole {
             return Ok(rate);
         }
         // The relative slack keeps the narrowed box inside despite the rounding of mid ± rate·dt.
@@ -296,10 +297,17 @@ fn narrowed(limits: &Limits, s: &SensedState, dt: f64) -> Result<Limits, SwarmEr
         }
         Ok(r)
     };
+    let speeds = limits.speed_max - limits.speed_min;
     Ok(Limits {
-        accel_max: shrink(limits.accel_max, s.speed.width(), "speed", "accel_max")?,
-        yaw_rate_max: shrink(limits.yaw_rate_max, s.yaw.width(), "yaw", "yaw_rate_max")?,
-        pitch_rate_max: shrink(limits.pitch_rate_max, s.pitch.width(), "pitch", "pitch_rate_max")?,
+        accel_max: shrink(limits.accel_max, s.speed.width(), speeds, "speed", "accel_max")?,
+        yaw_rate_max: shrink(limits.yaw_rate_max, s.yaw.width(), core::f64::consts::PI, "yaw", "yaw_rate_max")?,
+        pitch_rate_max: shrink(
+            limits.pitch_rate_max,
+            s.pitch.width(),
+            2.0 * limits.pitch_max,
+            "pitch",
+            "pitch_rate_max",
+        )?,
         ..*limits
     })
 }

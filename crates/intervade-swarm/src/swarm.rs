@@ -220,7 +220,15 @@ impl Swarm {
         );
         let mut decisions = Vec::with_capacity(results.len());
         for (k, r) in results.into_iter().enumerate() {
-            let mut d = r.expect("every agent decides in some round")?;
+            let id = members[k].robot.id;
+            let named = |e: SwarmError| {
+                if e.field.starts_with("agents[") {
+                    e
+                } else {
+                    SwarmError::new(Self::field(id, &e.field), e.reason)
+                }
+            };
+            let mut d = r.expect("every agent decides in some round").map_err(named)?;
             d.round = round_of[k];
             decisions.push(d);
         }

@@ -83,3 +83,19 @@ fn an_own_state_too_uncertain_to_command_is_refused() {
     let (d, _) = r.decide(&own, &Surroundings::default(), 0.0).unwrap();
     assert!(d.command.speed >= 0.3 - 0.125 && d.command.speed <= 0.2 + 0.125, "{d:?}");
 }
+
+#[test]
+fn a_stale_own_state_of_a_holonomic_robot_still_decides() {
+    // One step of a holonomic robot reaches every speed and heading: an aged own state needs
+    // no narrowing of its admissible box.
+    let mut s = Swarm::new(SwarmConfig::default()).unwrap();
+    let id = s.add_agent(0.5, holonomic(1.0, 0.125), at(0.0), Target::Goal(Vec3::new(3.0, 0.0, 0.0))).unwrap();
+    let d = &s.decide(0.125).unwrap().decisions[0];
+    assert!(d.proved_free && d.command.speed > 0.0, "{d:?}");
+    // A limited one is refused, naming the agent and the field.
+    let mut s = Swarm::new(SwarmConfig::default()).unwrap();
+    let limited = intervade::Limits { accel_max: 0.5, yaw_rate_max: 0.5, ..holonomic(1.0, 0.125) };
+    s.add_agent(0.5, limited, at(0.0), Target::Goal(Vec3::new(3.0, 0.0, 0.0))).unwrap();
+    s.set_state(id, Measured { time: -0.5, ..at(0.0) }).unwrap();
+    assert_eq!(field_of(s.decide(0.5)), "agents[0].state.speed");
+}
