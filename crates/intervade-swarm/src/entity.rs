@@ -2,6 +2,7 @@
 //! declared limits or known paths) and static obstacles. Each has an [`Id`], unique in its
 //! swarm across agents, movers and obstacles.
 
+use crate::error::SwarmError;
 use crate::measured::Measured;
 use intervade::secondary::Obstacle as Shape;
 use intervade::{Command, IBox3, Limits, Vec3};
@@ -101,4 +102,54 @@ impl Obstacle {
     pub fn surface_distance(&self, p: Vec3) -> f64 {
         (self.closest(p) - p).norm() - self.radius
     }
+}
+
+impl Mover {
+    /// Checks its radius and motion (`field` names it in errors, e.g. `agents[3]`).
+    pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
+        let m = self;
+        let at = |f: &str| format!("{field}.{f}");
+        crate::config_check::non_negative(&at("radius"), m.radius)?;
+        match &m.motion {
+            MoverMotion::Random { state, limits } => {
+                state.validate(&at("state"))?;
+                limits.validate().map_err(|e| SwarmError::core(field, e))
+            }
+            MoverMotion::ConstantVelocity { time, position, velocity } => {
+                crate::config_check::finite(&at("time"), *time)?;
+                check_box(&at("position"), position)?;
+                check_box(&at("velocity"), velocity)
+            }
+            MoverMotion::Waypoints { points, tolerance } => check_waypoints(&at("waypoints"), points, *tolerance),
+        }
+    }
+}
+
+fn check_waypoints(field: &str, points: &[TimedPoint], tolerance: f64) -> Result<(), SwarmError> {
+    crate::config_check::non_negative(&format!("{field}.tolerance"), tolerance)?;
+    if points.is_empty() {
+        return Err(SwarmError::new(field, "must not be empty"));
+    }
+    for (k, w) in points.iter().enumerate() {
+        if !w.position.is_finite() {
+            return Err(SwarmError::new(format!("{field}[{k}].position"), "must be finite (not NaN or infinite)"));
+        }
+        crate::config_check::finite(&format!("{field}[{k}].t"), w.t)?;
+        if k > 0 && w.t <= points[k - 1].t {
+            return Err(SwarmError::new(format!("{field}[{k}].t"), "must be strictly increasing"));
+        }
+    }
+    Ok(())
+}
+
+fn check_box(field: &str, b: &IBox3) -> Result<(), SwarmError> {
+    for (axis, i) in [("x", b.x), ("y", b.y), ("z", b.z)] {
+        if !(i.lo.is_finite() && i.hi.is_finite()) {
+            return Err(SwarmError::new(format!("{field}.{axis}"), "must be finite (not NaN or infinite)"));
+        }
+        if i.lo > i.hi {
+            return Err(SwarmError::new(format!("{field}.{axis}"), "must not be empty (lo <= hi)"));
+        }
+    }
+    Ok(())
 }

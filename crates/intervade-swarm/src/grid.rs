@@ -24,10 +24,25 @@ impl Grid {
     }
 
     /// Calls `f` on every member in the cells that a ball of `radius` around `p` touches
-    /// (a superset of the members within `radius`; the caller filters exactly).
+    /// (a superset of the members within `radius`; the caller filters exactly). When the
+    /// ball spans more cells than the grid has buckets (a huge or infinite radius, or a
+    /// position near the limits of f64, where the cell indices saturate), the buckets are
+    /// scanned instead: the cost stays bounded by the members, never by the cells.
     pub fn for_each_near(&self, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
         let lo = cell_of(p - Vec3::new(radius, radius, radius), self.cell);
         let hi = cell_of(p + Vec3::new(radius, radius, radius), self.cell);
+        let span = |a: i64, b: i64| u128::try_from(i128::from(b) - i128::from(a) + 1).unwrap_or(0);
+        let cells = span(lo.0, hi.0).saturating_mul(span(lo.1, hi.1)).saturating_mul(span(lo.2, hi.2));
+        if cells > self.buckets.len() as u128 {
+            let inside =
+                |c: &Cell| (lo.0..=hi.0).contains(&c.0) && (lo.1..=hi.1).contains(&c.1) && (lo.2..=hi.2).contains(&c.2);
+            // Sorted: the order does not depend on the hash map's (random) iteration order.
+            let mut found: Vec<u32> =
+                self.buckets.iter().filter(|(c, _)| inside(c)).flat_map(|(_, b)| b.iter().copied()).collect();
+            found.sort_unstable();
+            found.into_iter().for_each(|j| f(j as usize));
+            return;
+        }
         for x in lo.0..=hi.0 {
             for y in lo.1..=hi.1 {
                 for z in lo.2..=hi.2 {

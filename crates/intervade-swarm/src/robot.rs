@@ -44,7 +44,8 @@ pub struct Robot {
     config: SwarmConfig,
 }
 
-/// The step index of `now` (the priorities' key): `now / dt`, rounded.
+/// The step index of `now` (the priorities' key): `now / dt`, rounded (`now` must be finite:
+/// every decision checks it; a non-finite one gives 0).
 pub fn tick(now: f64, dt: f64) -> u64 {
     (now / dt).round() as i64 as u64
 }

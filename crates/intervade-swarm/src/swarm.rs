@@ -91,7 +91,7 @@ impl Swarm {
     pub fn add_mover(&mut self, radius: f64, motion: MoverMotion) -> Result<Id, SwarmError> {
         let id = self.next_id();
         let mover = Mover { id, radius, motion };
-        check_mover(&mover)?;
+        mover.validate(&format!("agents[{id}]"))?;
         self.entities.push(Entity::Mover(mover));
         Ok(id)
     }
@@ -148,7 +148,7 @@ impl Swarm {
             return Err(SwarmError::new(format!("agents[{id}]"), "is not a mover"));
         };
         let mover = Mover { motion, ..m.clone() };
-        check_mover(&mover)?;
+        mover.validate(&format!("agents[{id}]"))?;
         *m = mover;
         Ok(())
     }
@@ -287,50 +287,4 @@ fn broad_phase(
             (msgs, movs)
         })
         .collect()
-}
-
-fn check_mover(m: &Mover) -> Result<(), SwarmError> {
-    let at = |f: &str| format!("agents[{}].{f}", m.id);
-    crate::config_check::non_negative(&at("radius"), m.radius)?;
-    match &m.motion {
-        MoverMotion::Random { state, limits } => {
-            state.validate(&at("state"))?;
-            limits.validate().map_err(|e| SwarmError::core(&format!("agents[{}]", m.id), e))
-        }
-        MoverMotion::ConstantVelocity { time, position, velocity } => {
-            crate::config_check::finite(&at("time"), *time)?;
-            check_box(&at("position"), position)?;
-            check_box(&at("velocity"), velocity)
-        }
-        MoverMotion::Waypoints { points, tolerance } => check_waypoints(&at("waypoints"), points, *tolerance),
-    }
-}
-
-fn check_waypoints(field: &str, points: &[crate::TimedPoint], tolerance: f64) -> Result<(), SwarmError> {
-    crate::config_check::non_negative(&format!("{field}.tolerance"), tolerance)?;
-    if points.is_empty() {
-        return Err(SwarmError::new(field, "must not be empty"));
-    }
-    for (k, w) in points.iter().enumerate() {
-        if !w.position.is_finite() {
-            return Err(SwarmError::new(format!("{field}[{k}].position"), "must be finite (not NaN or infinite)"));
-        }
-        crate::config_check::finite(&format!("{field}[{k}].t"), w.t)?;
-        if k > 0 && w.t <= points[k - 1].t {
-            return Err(SwarmError::new(format!("{field}[{k}].t"), "must be strictly increasing"));
-        }
-    }
-    Ok(())
-}
-
-fn check_box(field: &str, b: &intervade::IBox3) -> Result<(), SwarmError> {
-    for (axis, i) in [("x", b.x), ("y", b.y), ("z", b.z)] {
-        if !(i.lo.is_finite() && i.hi.is_finite()) {
-            return Err(SwarmError::new(format!("{field}.{axis}"), "must be finite (not NaN or infinite)"));
-        }
-        if i.lo > i.hi {
-            return Err(SwarmError::new(format!("{field}.{axis}"), "must not be empty (lo <= hi)"));
-        }
-    }
-    Ok(())
 }

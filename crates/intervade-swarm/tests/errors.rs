@@ -99,3 +99,26 @@ fn a_stale_own_state_of_a_holonomic_robot_still_decides() {
     s.set_state(id, Measured { time: -0.5, ..at(0.0) }).unwrap();
     assert_eq!(field_of(s.decide(0.5)), "agents[0].state.speed");
 }
+
+#[test]
+fn extreme_but_finite_values_return() {
+    // An infinite query radius once made the grid scan 2^64 cells per axis (a hang).
+    let big = 1.7e308;
+    let l = intervade::Limits {
+        speed_min: 0.0,
+        speed_max: big,
+        accel_max: big,
+        yaw_rate_max: big,
+        pitch_rate_max: big,
+        pitch_max: 1.5,
+    };
+    let mut s = Swarm::new(SwarmConfig { horizon: 0.5, ..SwarmConfig::default() }).unwrap();
+    let state = |p: Vec3, yaw: f64| Measured::exact(0.0, &AgentState { position: p, speed: big, yaw, pitch: 0.0 });
+    let v = Target::Velocity(Vec3::new(1.0, 0.0, 0.0));
+    s.add_agent(0.5, l, state(Vec3::new(big, 0.0, 0.0), big), v).unwrap();
+    s.add_agent(0.5, l, state(Vec3::new(0.0, big, 0.0), 0.0), v).unwrap();
+    // An answer or an error naming a field: either way, it returns.
+    if let Err(e) = s.decide(0.0) {
+        assert!(!e.field.is_empty());
+    }
+}
