@@ -15,7 +15,7 @@ methods=bisect,orca,potential-field,straight
     echo "from a shared machine: read them as ratios). Same scenario and seed for every method in a"
     echo "table. Collisions count contact episodes of pairs involving a controlled agent; a guarantee"
     echo "violation is a contact during a step whose covering command was proved free"
-    echo "(\`crates/intervade-sim/docs/cooperative.md\`). ORCA (\`dodgy_3d\`) is clamped to each"
+    echo "(\`docs/swarm.md\`). ORCA (\`dodgy_3d\`) is clamped to each"
     echo "vehicle's limits after it chooses; it runs with RVO2-3D's Sphere parameters (time horizon 10 s,"
     echo "10 neighbours). \`sphere\` and \`sphere-limited\` run first with 200 agents for 1200 steps (the"
     echo "README's command, plus \`paving\`), then with the scenario's 812 agents (bisect and ORCA);"

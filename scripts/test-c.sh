@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The C ABI end to end: builds libintervade (static), checks that the committed header is
-# what cbindgen generates, compiles the C and C++ examples with -Wall -Wextra -Werror
-# against the static library, runs them (each prints "ok N - ..." per asserted check),
-# then builds the embedded probe for a Cortex-M4F and checks that it links without any
-# allocator. Prints "N passed, M failed" last; exits non-zero on any failure.
+# what cbindgen generates, compiles the C and C++ examples (and the swarm example) with
+# -Wall -Wextra -Werror against the static library, runs them (each prints "ok N - ..." per
+# asserted check), builds the allocation-free library (--no-default-features) and runs the
+# decision loop against it, then builds the embedded probe for a Cortex-M4F and checks that
+# it links without any allocator. Prints "N passed, M failed" last; exits non-zero on any failure.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
@@ -47,9 +48,35 @@ run_example run-c "$out/decision_loop_c"
 check compile-cpp g++ -Wall -Wextra -Werror -I crates/intervade-c/include \
     crates/intervade-c/examples/cpp/decision_loop.cpp "$lib" "${libs[@]}" -o "$out/decision_loop_cpp"
 run_example run-cpp "$out/decision_loop_cpp"
+# The swarm facade and the per-robot decision (feature `swarm`, in the default build).
+check compile-swarm-c gcc -Wall -Wextra -Werror -I crates/intervade-c/include \
+    crates/intervade-c/examples/c/swarm_loop.c "$lib" "${libs[@]}" -o "$out/swarm_loop_c"
+run_example run-swarm-c "$out/swarm_loop_c"
 # The header alone, as C and as C++ (no other include needed).
 check header-compiles-as-c gcc -Wall -Wextra -Werror -pedantic -std=c99 -fsyntax-only -x c crates/intervade-c/include/intervade.h
 check header-compiles-as-cpp g++ -Wall -Wextra -Werror -pedantic -std=c++11 -fsyntax-only -x c++ crates/intervade-c/include/intervade.h
+
+# The allocation-free ABI alone (--no-default-features: no swarm, no intervade-swarm in the
+# tree, no intervade_swarm_* symbol), with the decision loop linked against it; then the
+# default library again, so that target/release holds the default build.
+nostd_lib="$out/nostd/libintervade_c.a"
+build_allocation_free() {
+    cargo build -p intervade-c --no-default-features --release || return 1
+    mkdir -p "$out/nostd" && cp "$lib" "$nostd_lib"
+}
+no_swarm_dependency() {
+    ! cargo tree -p intervade-c --no-default-features -e normal --prefix none | grep -E '^(intervade-swarm|rayon) ' >&2
+}
+no_swarm_symbols() {
+    [ -f "$nostd_lib" ] && ! nm -g --defined-only "$nostd_lib" 2>/dev/null | grep -E ' intervade_(swarm|robot)_' >&2
+}
+check build-allocation-free build_allocation_free
+check allocation-free-has-no-swarm-dependency no_swarm_dependency
+check allocation-free-has-no-swarm-symbols no_swarm_symbols
+check compile-c-allocation-free gcc -Wall -Wextra -Werror -I crates/intervade-c/include \
+    crates/intervade-c/examples/c/decision_loop.c "$nostd_lib" "${libs[@]}" -o "$out/decision_loop_c_nostd"
+run_example run-c-allocation-free "$out/decision_loop_c_nostd"
+check rebuild-library cargo build -p intervade-c --release
 
 # 3. The Cortex-M4F build: no_std, allocation-free.
 target="thumbv7em-none-eabihf"

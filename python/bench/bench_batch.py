@@ -1,18 +1,24 @@
 """Benchmark of `decide_batch` for N agents (default 1000) against the same batch run in Rust
 alone, to measure what the Python layer costs (conversion of the states in, the commands
-out, argument checks, GIL release).
+out, argument checks, GIL release); and, with `--scaling`, how a batch grows with N.
 
     python python/bench/bench_batch.py [--agents 1000] [--repeats 21] [--quick]
     RAYON_NUM_THREADS=1 python python/bench/bench_batch.py   # one thread: steadier on a busy machine
+    python python/bench/bench_batch.py --scaling [--repeats 7]  # 1k, 2k, 5k, 10k holonomic agents
 
 Rust-only time: `intervade._native._batch_rust_seconds` converts the batch once and times
-`Batch::run` (the same parallel loop `decide_batch` runs) inside Rust. Python time: wall
-time of one `decide_batch(...)` call from Python. Runs alternate; medians are reported.
+the same Rust code `decide_batch` runs (rows into a `Swarm`, its decision) inside Rust.
+Python time: wall time of one `decide_batch(...)` call from Python. Runs alternate; medians
+are reported. `--scaling`: holonomic agents (top speed 2 m/s, dt 0.125 s) on the jittered
+lattice (spacing 3 m, radius 0.5 m, a goal each), horizon 0.5 s, mutual; the median time of
+one call at each N and the growth exponent log(t(10k) / t(1k)) / log(10) (1 is linear, 2
+quadratic).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import platform
 import statistics
@@ -65,12 +71,43 @@ def measure(states: np.ndarray, kwargs: Dict, repeats: int) -> Dict[str, float]:
             "overhead_min": p_min / r_min - 1.0}
 
 
+def scaling(sizes: List[int], repeats: int) -> None:
+    """Median time of one `decide_batch` call (from Python and in Rust only) at each size, and
+    the growth exponent between the smallest and the largest."""
+    limits = iv.Limits.holonomic(2.0, 0.125)
+    config = iv.Config(horizon=0.5)
+    print(f"decide_batch scaling: holonomic agents (2 m/s), lattice spacing 3 m, radius 0.5 m, goals, bisect, "
+          f"horizon 0.5 s, mutual, {repeats} runs each (median); {os.cpu_count()} CPUs, "
+          f"RAYON_NUM_THREADS={os.environ.get('RAYON_NUM_THREADS', 'unset')}, Python {platform.python_version()}, "
+          f"intervade {iv.__version__}")
+    print()
+    print("| agents | from Python, median (min) ms | Rust only, median (min) ms | proved free |")
+    print("|---|---|---|---|")
+    times: Dict[int, float] = {}
+    for n in sizes:
+        states = swarm(n)
+        m = measure(states, dict(limits=limits, config=config), repeats)
+        _, proved, _ = iv.decide_batch(states, limits, config, return_flags=True)
+        times[n] = m["python_ms"]
+        print(f"| {n} | {m['python_ms']:.1f} ({m['python_min']:.1f}) | {m['rust_ms']:.1f} ({m['rust_min']:.1f}) "
+              f"| {proved.mean():.1%} |")
+    lo, hi = min(sizes), max(sizes)
+    if hi > lo:
+        exponent = math.log(times[hi] / times[lo]) / math.log(hi / lo)
+        print()
+        print(f"growth exponent {lo} -> {hi}: {exponent:.2f}")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--agents", type=int, default=1000)
     parser.add_argument("--repeats", type=int, default=21)
     parser.add_argument("--quick", action="store_true", help="100 agents, 3 repeats (a smoke test)")
+    parser.add_argument("--scaling", action="store_true", help="1k, 2k, 5k and 10k holonomic agents")
     args = parser.parse_args()
+    if args.scaling:
+        scaling([100, 200] if args.quick else [1000, 2000, 5000, 10000], 3 if args.quick else args.repeats)
+        return
     n, repeats = (100, 3) if args.quick else (args.agents, args.repeats)
     limits = iv.Limits(0.0, 2.0, 2.0, 2.0, 1.0, 0.7)
     config = iv.Config(horizon=0.5)

@@ -4,13 +4,16 @@ For one robot (the *primary*) and the agents and obstacles around it (the *secon
 `decide` computes the set of next commands proved not to collide with anyone over the
 look-ahead horizon, and picks one by a strategy. `decide_batch` decides for many robots at
 once, in parallel. `Simulation`, `Scenario`, `simulate` and `compare` run the simulator.
+`Swarm` is the cooperative protocol as a façade (add agents, set their measured states,
+decide for everyone); `Robot` is the same decision on board one robot, from `Message`s.
 
 Frames and units: x, y horizontal, z up; SI units; angles in radians. A command is
 (speed, yaw, pitch). The three-valued inclusion result is `Inclusion.FREE` ("1", a proof),
 `Inclusion.UNDECIDED` ("[0,1]") or `Inclusion.COLLIDING` ("0").
 
-Everything here is implemented in Rust (`intervade._native`); `simulate`, `compare` and
-`SimResult` are thin Python helpers over `Scenario` and `Simulation`, and `intervade.plot`
+Everything here is implemented in Rust (`intervade._native`); `simulate`, `compare`,
+`metrics_table` and `SimResult` are thin Python helpers over `Scenario`, `Simulation` and
+the simulator's comparison and table (those of `intervade compare`), and `intervade.plot`
 draws with matplotlib (`pip install "intervade[plot]"`).
 """
 
@@ -42,6 +45,19 @@ from ._native import (
     __version__,
     decide,
     decide_batch,
+)
+# The swarm façade and the per-robot decision (intervade_swarm).
+from ._native import (
+    AgentDecision,
+    Against,
+    Measured,
+    Message,
+    Mover,
+    Obstacle,
+    Outcome,
+    Robot,
+    Swarm,
+    SwarmConfig,
 )
 from . import _native
 from ._simulate import METHODS, SimResult, compare, metrics_table, simulate
@@ -78,6 +94,17 @@ __all__ = [
     "metrics_table",
     "simulate",
     "test_sector_sector",
+    # The swarm façade and the per-robot decision.
+    "AgentDecision",
+    "Against",
+    "Measured",
+    "Message",
+    "Mover",
+    "Obstacle",
+    "Outcome",
+    "Robot",
+    "Swarm",
+    "SwarmConfig",
 ]
 
 

@@ -348,7 +348,7 @@ class Config:
         self,
         *,
         method: str = "bisect",
-        steps: Tuple[int, int, int] = (10, 10, 10),
+        steps: Tuple[int, int, int] = (8, 8, 8),
         eps: float = 0.05,
         max_boxes: int = 256,
         strategy: str = "goal_directed",
@@ -357,7 +357,7 @@ class Config:
         horizon: Optional[float] = None,
         continuation: str = "hold",
         margin: float = 0.0,
-        time_slices: int = 4,
+        time_slices: int = 16,
         grid: int = 5,
         refine: bool = True,
     ) -> None: ...
@@ -515,7 +515,8 @@ def decide_batch(
     mutual: bool = True,
     return_flags: Literal[False] = False,
 ) -> npt.NDArray[np.float64]:
-    """Decides the next command of N agents at once, in parallel, with the GIL released.
+    """Decides the next command of N agents at once, in parallel, with the GIL released, through
+    the swarm façade (`Swarm`; its grid broad phase makes a batch O(N)).
 
     `states` is an (N, k) array (float64; float32, ints or nested lists are converted), one
     row per agent, columns:
@@ -523,13 +524,17 @@ def decide_batch(
     - k = 6: x, y, z (m), speed (m/s), yaw, pitch (rad); radius is `radius`, preferred
       command is `preferred` if given, else the current (speed, yaw, pitch);
     - k = 7: the same and the agent's radius (m);
-    - k = 10: the same and its goal x, y, z: the preferred command is `Command.toward` the
-      goal at `limits.speed_max`.
+    - k = 10: the same and its goal x, y, z: the preferred command heads to the goal at up to
+      `limits.speed_max`, slowing near it so its turning circle fits (at most
+      `limits.yaw_rate_max · distance / 2`), as `Swarm` agents with a goal do.
 
     Every agent has `limits`. Each row decides against `secondaries` (shared obstacles or
-    movers) and, if `mutual`, against every other row as a random mover (anything its limits
-    allow: sound whatever the others do). `config` defaults to `Config()`; a user-defined
-    cost is not available here (it would need the GIL): use `decide(..., cost=...)`.
+    movers: spheres and boxes become the swarm's obstacles; constant-velocity, waypoint and
+    random movers its movers, a random mover's dt must be config.dt; a cooperative neighbour
+    with a shared command is refused) and, if `mutual`, against every other row as a random
+    mover (anything its limits allow: sound whatever the others do), all deciding at once.
+    `config` defaults to `Config()`; a user-defined cost is not available here (it would need
+    the GIL): use `decide(..., cost=...)`.
 
     Returns an (N, 3) float64 array of commands (speed, yaw, pitch); with `return_flags`,
     a tuple (commands, proved_free (N,) bool, fallback (N,) bool).
@@ -546,7 +551,8 @@ def decide_batch(
     mutual: bool = True,
     return_flags: Literal[True],
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.bool_], npt.NDArray[np.bool_]]:
-    """Decides the next command of N agents at once, in parallel, with the GIL released.
+    """Decides the next command of N agents at once, in parallel, with the GIL released, through
+    the swarm façade (`Swarm`; its grid broad phase makes a batch O(N)).
 
     `states` is an (N, k) array (float64; float32, ints or nested lists are converted), one
     row per agent, columns:
@@ -554,13 +560,17 @@ def decide_batch(
     - k = 6: x, y, z (m), speed (m/s), yaw, pitch (rad); radius is `radius`, preferred
       command is `preferred` if given, else the current (speed, yaw, pitch);
     - k = 7: the same and the agent's radius (m);
-    - k = 10: the same and its goal x, y, z: the preferred command is `Command.toward` the
-      goal at `limits.speed_max`.
+    - k = 10: the same and its goal x, y, z: the preferred command heads to the goal at up to
+      `limits.speed_max`, slowing near it so its turning circle fits (at most
+      `limits.yaw_rate_max · distance / 2`), as `Swarm` agents with a goal do.
 
     Every agent has `limits`. Each row decides against `secondaries` (shared obstacles or
-    movers) and, if `mutual`, against every other row as a random mover (anything its limits
-    allow: sound whatever the others do). `config` defaults to `Config()`; a user-defined
-    cost is not available here (it would need the GIL): use `decide(..., cost=...)`.
+    movers: spheres and boxes become the swarm's obstacles; constant-velocity, waypoint and
+    random movers its movers, a random mover's dt must be config.dt; a cooperative neighbour
+    with a shared command is refused) and, if `mutual`, against every other row as a random
+    mover (anything its limits allow: sound whatever the others do), all deciding at once.
+    `config` defaults to `Config()`; a user-defined cost is not available here (it would need
+    the GIL): use `decide(..., cost=...)`.
 
     Returns an (N, 3) float64 array of commands (speed, yaw, pitch); with `return_flags`,
     a tuple (commands, proved_free (N,) bool, fallback (N,) bool).
@@ -577,14 +587,14 @@ def _batch_rust_seconds(
     repeats: int = 5,
 ) -> List[float]:
     """Benchmark entry point: reads and copies the arguments once (as `decide_batch` does), then
-    runs the batch `repeats` times in Rust only (row conversion and decisions, the same code as
-    `decide_batch`) and returns each run's wall time (s): no Python object is touched in the
-    timed part. Same arguments as `decide_batch`.
+    runs the batch `repeats` times in Rust only (row conversion, the swarm and its decisions,
+    the same code as `decide_batch`) and returns each run's wall time (s): no Python object
+    is touched in the timed part. Same arguments as `decide_batch`.
     """
 
 class SimConfig:
     """Settings of a simulation run, keyword arguments with the scenario files' names (see
-    docs/scenarios.md): dt, horizon, margin, method ("seed", "bisect", "paving", "orca",
+    crates/intervade-sim/docs/scenarios.md): dt, horizon, margin, method ("seed", "bisect", "paving", "orca",
     "potential-field", "straight"), strategy, seed, max_rounds, max_neighbours,
     goal_tolerance, record_trajectories, and the tables interval={steps, eps, max_boxes,
     grid, fallback, time_slices}, potential={range, gain}, noise={position, velocity,
@@ -721,9 +731,6 @@ class SimAgent:
     @property
     def start(self) -> _Tuple3:
         """Start position."""
-    @property
-    def speed_bound(self) -> float:
-        """Greatest speed it can have (used by the broad phase)."""
     @property
     def reached_at(self) -> Optional[float]:
         """Time (s) at which it first reached its goal, else None."""
@@ -896,7 +903,7 @@ class Simulation:
 
 class Scenario:
     """A scenario: settings, agents and a step budget, from a standard name (`Scenario.BUILTIN`)
-    or a TOML file (fields in docs/scenarios.md), validated on load.
+    or a TOML file (fields in crates/intervade-sim/docs/scenarios.md), validated on load.
     """
 
     BUILTIN: ClassVar[Tuple[str, ...]]
@@ -938,3 +945,457 @@ class Scenario:
         """A copy with its settings, agents, step budget or name replaced."""
     def simulation(self) -> Simulation:
         """A simulation with this scenario's settings and agents, not yet stepped."""
+
+def _compare(
+    scenario: Scenario,
+    methods: Optional[Sequence[str]] = None,
+    *,
+    steps: Optional[int] = None,
+    record_trajectories: bool = True,
+) -> List[Tuple[str, Simulation, Metrics]]:
+    """Runs `scenario` with each method (names; None: the simulator's default comparison,
+    bisect, orca, potential-field and straight), each once in the order given, on the
+    scenario's seed and settings, for at most `steps` steps each (None: the scenario's
+    budget). Returns [(method, Simulation, Metrics)] in that order.
+    """
+def _metrics_table(rows: Sequence[Metrics], *, markdown: bool = True) -> str:
+    """The table of several runs' `Metrics`, one row each in order, with the columns of
+    `intervade compare`: Markdown, or aligned plain text if `markdown` is False.
+    """
+
+# --- the swarm façade and the per-robot decision (crates/intervade-swarm) ----------------
+
+_Points = Iterable[Tuple[float, _Vec3]]
+_Ids = Union[Sequence[int], npt.NDArray[np.int64], npt.NDArray[np.uint64]]
+
+class SwarmConfig:
+    """Settings of a swarm (and of a `Robot`), keyword arguments with the serde names of
+    `intervade_swarm::SwarmConfig`: dt, horizon, margin, method ("seed", "bisect", "paving",
+    "orca", "potential-field", "straight"), strategy, seed, max_rounds, undecided ("yield",
+    "random"), max_neighbours, sensing_range, and the tables interval={steps, eps,
+    max_boxes, grid, fallback, time_slices, buffer, refine, anticipation, preference,
+    continuation}, potential={range, gain}, orca={time_horizon, max_neighbours,
+    perturbation} as dicts (missing keys keep their defaults). Unknown names are rejected.
+    """
+
+    def __init__(self, **fields: Any) -> None: ...
+    @property
+    def dt(self) -> float:
+        """Step (s): each command is held this long."""
+    @property
+    def horizon(self) -> float:
+        """Look-ahead of the interval methods (s), >= dt."""
+    @property
+    def margin(self) -> float:
+        """Extra distance added to the sum of radii by the interval methods (m)."""
+    @property
+    def method(self) -> str:
+        """Method of the agents."""
+    @property
+    def strategy(self) -> str:
+        """Choice among proved-free commands (interval methods)."""
+    @property
+    def seed(self) -> int:
+        """Seed of the priorities and of ORCA's perturbation."""
+    @property
+    def max_rounds(self) -> int:
+        """Cap on priority rounds of the cooperative protocol per decision."""
+    @property
+    def undecided(self) -> str:
+        """How a decider models cooperative neighbours that decide after it: "yield" or "random"."""
+    @property
+    def max_neighbours(self) -> int:
+        """Most neighbours (movers) given to one decision."""
+    @property
+    def sensing_range(self) -> float:
+        """Movers this close (m) are seen even beyond the interaction range."""
+    @property
+    def interval(self) -> Dict[str, Any]:
+        """Interval-method parameters as a dict."""
+    @property
+    def potential(self) -> Dict[str, Any]:
+        """Potential-field parameters as a dict."""
+    @property
+    def orca(self) -> Dict[str, Any]:
+        """ORCA parameters as a dict."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Every setting as a dict (the keyword arguments of `SwarmConfig`)."""
+    def replace(self, **changes: Any) -> "SwarmConfig":
+        """A copy with some settings changed; nested dicts (interval, potential, orca) are
+        merged key by key.
+        """
+    def __eq__(self, other: object) -> bool: ...
+
+class Measured:
+    """A state measured at `time` (s, the swarm's clock): every quantity may be an interval
+    (sensing bounds). `position` is 3 numbers (a point) or 3 intervals (a box, e.g.
+    ((lo, hi), (lo, hi), (lo, hi))); speed, yaw and pitch are numbers or intervals (lo, hi).
+    """
+
+    def __init__(
+        self,
+        time: float,
+        position: Union[_Vec3, _BoxLike],
+        speed: _IntervalLike = 0.0,
+        yaw: _IntervalLike = 0.0,
+        pitch: _IntervalLike = 0.0,
+    ) -> None: ...
+    @staticmethod
+    def exact(time: float, position: _Vec3, speed: float = 0.0, yaw: float = 0.0, pitch: float = 0.0) -> "Measured":
+        """A state known exactly at `time`: position (x, y, z), speed, yaw and pitch."""
+    @property
+    def time(self) -> float:
+        """When it was measured (s)."""
+    @property
+    def position(self) -> Tuple[Interval, Interval, Interval]:
+        """Position box (x, y, z intervals)."""
+    @property
+    def speed(self) -> Interval:
+        """Speed interval (m/s)."""
+    @property
+    def yaw(self) -> Interval:
+        """Yaw interval (rad)."""
+    @property
+    def pitch(self) -> Interval:
+        """Pitch interval (rad)."""
+    @property
+    def state(self) -> SensedState:
+        """The state's intervals as a `SensedState`."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Message:
+    """One robot's message to its neighbours (`intervade_swarm::Message`): sender id, its
+    priority for the decision at `state.time`, radius, limits, measured state, the command
+    it took (None before it decided) and its continuation. `to_dict()` and
+    `Message.from_dict()` carry it over any middleware (JSON-compatible values only).
+    """
+
+    @staticmethod
+    def from_dict(d: Dict[str, Any]) -> "Message":
+        """The message of a dict from `to_dict()` (validated)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """Every field as a dict of JSON-compatible values (the serde form)."""
+    @property
+    def id(self) -> int:
+        """The sender's id."""
+    @property
+    def priority(self) -> int:
+        """Its priority for the decision at `state.time` (greater decides first; ties: lower id)."""
+    @property
+    def radius(self) -> float:
+        """Its body radius (m)."""
+    @property
+    def limits(self) -> Limits:
+        """Its declared limits."""
+    @property
+    def state(self) -> Measured:
+        """Its state, measured at `state.time` (the message's time stamp)."""
+    @property
+    def command(self) -> Optional[Command]:
+        """The command it took at `state.time`, held for one step; None before it decided."""
+    @property
+    def continuation(self) -> str:
+        """What it does after that step: "hold" or "brake"."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Against:
+    """One secondary a decision was given, and how the proof modelled it: `model` is
+    "shared", "yielding", "undecided", "stale", "random", "constant_velocity", "waypoints"
+    or "obstacle".
+    """
+
+    @property
+    def id(self) -> int:
+        """The neighbour, mover or obstacle."""
+    @property
+    def model(self) -> str:
+        """How the proof took it."""
+    def __eq__(self, other: object) -> bool: ...
+
+class AgentDecision:
+    """One agent's decision (`intervade_swarm::AgentDecision`)."""
+
+    @property
+    def id(self) -> int:
+        """The agent."""
+    @property
+    def command(self) -> Command:
+        """The command to apply for the next step."""
+    @property
+    def proved_free(self) -> bool:
+        """Whether `command` is proved free against every secondary of `against` but those
+        modelled as "yielding" (whose own decisions cover the pair); never for ORCA, the
+        potential field or straight.
+        """
+    @property
+    def fallback(self) -> bool:
+        """Nothing was proved free: the fallback chose."""
+    @property
+    def round(self) -> int:
+        """Priority round of the façade in which it decided (1 for a robot deciding alone)."""
+    @property
+    def against(self) -> List[Against]:
+        """The secondaries given to the decision, nearest first, then the obstacles."""
+    @property
+    def capped(self) -> bool:
+        """The neighbour list was cut to max_neighbours, dropping a mover within the interaction
+        range: the proof does not cover that mover.
+        """
+    @property
+    def tests(self) -> int:
+        """Inclusion tests run."""
+    @property
+    def micros(self) -> float:
+        """Wall time of the decision (µs)."""
+    def covers(self, other: int) -> bool:
+        """Whether the proof covers the pair with `other`: it was proved free and `other` was not
+        taken as yielding (then `other`'s own decision covers the pair).
+        """
+
+class Mover:
+    """A non-cooperative mover as a robot knows it: id, body radius and how it may move. Build
+    one with a static method: `random`, `constant_velocity`, `waypoints`.
+    """
+
+    @staticmethod
+    def random(id: int, radius: float, state: Measured, limits: Limits) -> "Mover":
+        """Anything its declared `limits` allow, from its measured `state` (a `Measured`)."""
+    @staticmethod
+    def constant_velocity(
+        id: int, radius: float, time: float, position: Union[_Vec3, _BoxLike], velocity: Union[_Vec3, _BoxLike]
+    ) -> "Mover":
+        """A constant velocity within the box `velocity` (m/s), from the box `position` measured
+        at `time` (s); each 3 numbers or 3 intervals.
+        """
+    @staticmethod
+    def waypoints(id: int, radius: float, points: _Points, tolerance: float = 0.0) -> "Mover":
+        """Straight segments between timed waypoints `[(t, (x, y, z)), ...]` (absolute times, s,
+        increasing), followed within `tolerance` (m); still before the first and after the
+        last.
+        """
+    @property
+    def id(self) -> int:
+        """Its id (unique among the robots, movers and obstacles that meet)."""
+    @property
+    def radius(self) -> float:
+        """Body radius (m)."""
+    @property
+    def kind(self) -> str:
+        """"random", "constant_velocity" or "waypoints"."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Obstacle:
+    """A static obstacle as a robot knows it: `Obstacle.sphere(id, center, radius)` or
+    `Obstacle.box(id, min, max)`.
+    """
+
+    @staticmethod
+    def sphere(id: int, center: _Vec3, radius: float) -> "Obstacle":
+        """A sphere: centre (x, y, z) and radius (m)."""
+    @staticmethod
+    def box(id: int, min: _Vec3, max: _Vec3) -> "Obstacle":
+        """An axis-aligned box between corners `min` and `max`."""
+    @property
+    def id(self) -> int:
+        """Its id (unique among the robots, movers and obstacles that meet)."""
+    @property
+    def radius(self) -> float:
+        """Added to the shape (m): a sphere's radius; 0 for a box."""
+    @property
+    def kind(self) -> str:
+        """"sphere" or "box"."""
+    def __eq__(self, other: object) -> bool: ...
+
+class Robot:
+    """A cooperative robot deciding on board (`intervade_swarm::Robot`): its id (unique among
+    the robots that talk to each other), body radius, declared limits, target (at most one
+    of `goal`, `preferred_velocity`, `preferred_command`; none: a zero preferred velocity)
+    and the swarm's settings. `decide(own, messages, movers, obstacles, now=...)` returns its
+    decision and the message to send; the `Swarm` façade's rounds are the special case where
+    every message arrives at once.
+    """
+
+    def __init__(
+        self,
+        id: int,
+        radius: float,
+        limits: Limits,
+        *,
+        goal: Optional[_Vec3] = None,
+        preferred_velocity: Optional[_Vec3] = None,
+        preferred_command: Optional[Union[Command, Sequence[float]]] = None,
+        config: Optional[SwarmConfig] = None,
+    ) -> None: ...
+    @property
+    def id(self) -> int:
+        """Its id (unique among the robots, movers and obstacles that meet)."""
+    @property
+    def radius(self) -> float:
+        """Body radius (m)."""
+    @property
+    def limits(self) -> Limits:
+        """Declared limits."""
+    @property
+    def config(self) -> SwarmConfig:
+        """The settings."""
+    @property
+    def goal(self) -> Optional[_Tuple3]:
+        """Its goal (x, y, z), if its target is a goal."""
+    @property
+    def preferred_velocity(self) -> Optional[_Tuple3]:
+        """Its preferred velocity (m/s), if its target is one."""
+    @property
+    def preferred_command(self) -> Optional[Command]:
+        """Its preferred command, if its target is one."""
+    def set_goal(self, goal: _Vec3) -> None:
+        """Sets its target to a goal (x, y, z)."""
+    def set_preferred_velocity(self, velocity: _Vec3) -> None:
+        """Sets its target to a preferred velocity (m/s); zero brakes on the current heading."""
+    def set_preferred_command(self, command: Union[Command, Sequence[float]]) -> None:
+        """Sets its target to a preferred command (a `Command` or 3 numbers)."""
+    def priority(self, now: float) -> int:
+        """Its priority for the decision at `now`: a hash of (seed, id, step), so nobody always
+        yields.
+        """
+    def announce(self, own: Measured) -> Message:
+        """The message before deciding: its state `own` at `own.time`, no command."""
+    def waiting_for(
+        self,
+        own: Measured,
+        messages: Optional[Iterable[Message]] = None,
+        movers: Optional[Iterable[Mover]] = None,
+        obstacles: Optional[Iterable[Obstacle]] = None,
+        *,
+        now: float,
+    ) -> List[int]:
+        """The ids of the cooperative neighbours of higher priority it waits for before deciding
+        at `now`: within the interaction range, with a message of now and no command.
+        """
+    def decide(
+        self,
+        own: Measured,
+        messages: Optional[Iterable[Message]] = None,
+        movers: Optional[Iterable[Mover]] = None,
+        obstacles: Optional[Iterable[Obstacle]] = None,
+        *,
+        now: float,
+    ) -> Tuple[AgentDecision, Message]:
+        """Decides at `now` from its own measured state and what it has received: its decision
+        and the message to send. Anything may be listed, near or far, its own message
+        included. Lower-priority neighbours that have not decided are taken as yielding when
+        `config.undecided` is "yield".
+        """
+    def decide_in_round(
+        self,
+        own: Measured,
+        messages: Optional[Iterable[Message]] = None,
+        movers: Optional[Iterable[Mover]] = None,
+        obstacles: Optional[Iterable[Obstacle]] = None,
+        *,
+        now: float,
+        assume_yield: bool,
+    ) -> Tuple[AgentDecision, Message]:
+        """As `decide`, saying whether undecided lower-priority neighbours yield (the façade's
+        last round, where everyone left decides at once, says no).
+        """
+
+class Outcome:
+    """One decision step of the swarm: the priority rounds used and one `AgentDecision` per
+    agent, by increasing id. `ids()`, `commands()`, `proved_free()` and `fallback()` give the
+    same as NumPy arrays (row k is `decisions[k]`).
+    """
+
+    @property
+    def rounds(self) -> int:
+        """Priority rounds used."""
+    @property
+    def decisions(self) -> List[AgentDecision]:
+        """One decision per agent, by increasing id."""
+    def ids(self) -> npt.NDArray[np.uint64]:
+        """The agents' ids as an (N,) uint64 array."""
+    def commands(self) -> npt.NDArray[np.float64]:
+        """The commands as an (N, 3) float64 array: speed, yaw, pitch."""
+    def proved_free(self) -> npt.NDArray[np.bool_]:
+        """Whether each command is proved free, an (N,) bool array."""
+    def fallback(self) -> npt.NDArray[np.bool_]:
+        """Whether each decision used the fallback, an (N,) bool array."""
+    def __len__(self) -> int: ...
+
+class Swarm:
+    """A swarm of cooperative agents, with non-cooperative movers and obstacles (the façade of
+    `intervade_swarm`, in RVO2's shape). Add agents, movers and obstacles (each returns its
+    id, unique across the three and never reused), set the agents' measured states and
+    targets, then `decide(now)` for everyone (the GIL released, in parallel). It does not move
+    anything: the caller moves the robots and sets their new states.
+    """
+
+    def __init__(self, config: Optional[SwarmConfig] = None) -> None: ...
+    @property
+    def config(self) -> SwarmConfig:
+        """The settings."""
+    def add_agent(
+        self,
+        radius: float,
+        limits: Limits,
+        state: Measured,
+        *,
+        goal: Optional[_Vec3] = None,
+        preferred_velocity: Optional[_Vec3] = None,
+        preferred_command: Optional[Union[Command, Sequence[float]]] = None,
+    ) -> int:
+        """Adds a cooperative agent: body radius (m), declared limits, measured state (a
+        `Measured`) and target (at most one of `goal`, `preferred_velocity`,
+        `preferred_command`; none: a zero preferred velocity). Returns its id.
+        """
+    def add_random_mover(self, radius: float, state: Measured, limits: Limits) -> int:
+        """Adds a non-cooperative mover that may do anything its declared `limits` allow from its
+        measured `state`. Returns its id.
+        """
+    def add_constant_velocity_mover(
+        self, radius: float, time: float, position: Union[_Vec3, _BoxLike], velocity: Union[_Vec3, _BoxLike]
+    ) -> int:
+        """Adds a mover at a constant velocity within the box `velocity` (m/s), from the box
+        `position` measured at `time` (s); each 3 numbers or 3 intervals. Returns its id.
+        """
+    def add_waypoint_mover(self, radius: float, points: _Points, tolerance: float = 0.0) -> int:
+        """Adds a mover along timed waypoints `[(t, (x, y, z)), ...]` (absolute times, s),
+        followed within `tolerance` (m). Returns its id.
+        """
+    def add_sphere(self, center: _Vec3, radius: float) -> int:
+        """Adds a static sphere: centre (x, y, z) and radius (m). Returns its id."""
+    def add_box(self, min: _Vec3, max: _Vec3) -> int:
+        """Adds a static axis-aligned box between corners `min` and `max`. Returns its id."""
+    def remove(self, id: int) -> None:
+        """Removes an agent, mover or obstacle (its id is not reused)."""
+    def set_state(self, id: int, state: Measured) -> None:
+        """Sets an agent's measured state (a `Measured`)."""
+    def set_states(self, ids: _Ids, states: _ArrayLike2, time: float, position_bound: float = 0.0) -> None:
+        """Sets many agents' states at once: `ids` (N,) and `states` (N, 6) x, y, z, speed, yaw,
+        pitch (float64, or anything NumPy converts), measured at `time`; each true position is
+        within `position_bound` (m, per axis) of its row (the box is rounded outward), speed,
+        yaw and pitch exact. Every row is checked before any is set.
+        """
+    def set_goal(self, id: int, goal: _Vec3) -> None:
+        """Sets an agent's target to a goal (x, y, z)."""
+    def set_preferred_velocity(self, id: int, velocity: _Vec3) -> None:
+        """Sets an agent's target to a preferred velocity (m/s); zero brakes on its heading."""
+    def set_preferred_command(self, id: int, command: Union[Command, Sequence[float]]) -> None:
+        """Sets an agent's target to a preferred command (a `Command` or 3 numbers)."""
+    def set_random_mover(self, id: int, state: Measured, limits: Limits) -> None:
+        """Replaces a mover's motion by a random one (its new measured state and limits)."""
+    def set_constant_velocity_mover(
+        self, id: int, time: float, position: Union[_Vec3, _BoxLike], velocity: Union[_Vec3, _BoxLike]
+    ) -> None:
+        """Replaces a mover's motion by a constant velocity (a new measurement at `time`)."""
+    def set_waypoint_mover(self, id: int, points: _Points, tolerance: float = 0.0) -> None:
+        """Replaces a mover's motion by timed waypoints (a new path)."""
+    def decide(self, now: float) -> Outcome:
+        """Decides every agent's command for the step starting at `now` (s), in priority
+        rounds, in parallel, with the GIL released.
+        """
+    def agent_ids(self) -> List[int]:
+        """The ids of the cooperative agents, increasing."""
+    def robot(self, id: int) -> Robot:
+        """A copy of an agent's robot (id, radius, limits, target, settings): what decides for it."""
+    def state(self, id: int) -> Measured:
+        """An agent's measured state, as last set."""

@@ -1,5 +1,7 @@
 """Runs of the simulator from Python: `simulate` one scenario with one method, `compare`
-methods on the same scenario and seed. Thin helpers over `Scenario` and `Simulation`."""
+methods on the same scenario and seed, `metrics_table` of the runs. Thin helpers over
+`Scenario`, `Simulation` and the native `_compare` and `_metrics_table` (the simulator's,
+as for `intervade compare`)."""
 
 from __future__ import annotations
 
@@ -9,7 +11,8 @@ from typing import Any, Dict, Iterable, List, Optional, Union
 
 import numpy as np
 
-from ._native import Metrics, Scenario, SimConfig
+from . import _native
+from ._native import Metrics, Scenario, SimConfig, Simulation
 
 #: Every method of the simulator, in the order of the comparison tables.
 METHODS = ("seed", "bisect", "paving", "orca", "potential-field", "straight")
@@ -86,11 +89,16 @@ def simulate(
     cfg: SimConfig = sc.config.replace(**changes)
     sim = sc.replace(config=cfg).simulation()
     budget = sc.max_steps if steps is None else steps
-    metrics = sim.run(budget)
+    return _result(sc.name, sim, sim.run(budget))
+
+
+def _result(scenario: str, sim: Simulation, metrics: Metrics) -> SimResult:
+    """The `SimResult` of a simulation that has run."""
+    cfg = sim.config
     agents = sim.agents
     goals = np.array([a.goal if a.goal is not None else (np.nan,) * 3 for a in agents], dtype=float).reshape(-1, 3)
     return SimResult(
-        scenario=sc.name,
+        scenario=scenario,
         method=cfg.method,
         metrics=metrics,
         dt=cfg.dt,
@@ -105,50 +113,30 @@ def simulate(
 
 def compare(
     scenario: ScenarioLike,
-    methods: Iterable[str] = ("bisect", "paving", "orca", "potential-field", "straight"),
+    methods: Optional[Iterable[str]] = None,
     *,
     steps: Optional[int] = None,
     seed: Optional[int] = None,
     record_trajectories: bool = True,
     **config: Any,
 ) -> Dict[str, SimResult]:
-    """Runs the same scenario and seed with each method; returns {method: SimResult} in the
-    order given (duplicates run once). Same keywords as `simulate`."""
+    """Runs the same scenario and seed with each method (default: the simulator's
+    comparison, bisect, orca, potential-field and straight, as `intervade compare`); returns
+    {method: SimResult} in the order given (duplicates run once). Same keywords as
+    `simulate`."""
     sc = _scenario(scenario)
-    out: Dict[str, SimResult] = {}
-    for m in methods:
-        if m in out:
-            continue
-        out[m] = simulate(sc, m, steps=steps, seed=seed, record_trajectories=record_trajectories, **config)
-    return out
+    changes: Dict[str, Any] = dict(config)
+    if seed is not None:
+        changes["seed"] = seed
+    if changes:
+        sc = sc.replace(config=sc.config.replace(**changes))
+    names = None if methods is None else list(methods)
+    runs = _native._compare(sc, names, steps=steps, record_trajectories=record_trajectories)
+    return {method: _result(sc.name, sim, metrics) for method, sim, metrics in runs}
 
 
-_TABLE_COLUMNS = (
-    ("method", "method"),
-    ("collisions", "collisions"),
-    ("guarantee_violations", "violations"),
-    ("min_separation_ratio", "min sep"),
-    ("reached_fraction", "reached"),
-    ("makespan_s", "makespan (s)"),
-    ("path_ratio", "path ratio"),
-    ("empty_free_set_steps", "fallbacks"),
-    ("us_per_agent_step_median", "µs/decision p50"),
-    ("us_per_agent_step_p99", "p99"),
-)
-
-
-def metrics_table(results: Union[Dict[str, SimResult], Iterable[Metrics]]) -> str:
-    """The main metrics of several runs as a Markdown table (one row per run)."""
+def metrics_table(results: Union[Dict[str, SimResult], Iterable[Metrics]], *, markdown: bool = True) -> str:
+    """The metrics of several runs as a table, one row per run with the columns of
+    `intervade compare`: Markdown (default) or aligned plain text."""
     rows = [r.metrics for r in results.values()] if isinstance(results, dict) else list(results)
-
-    def cell(v: Any) -> str:
-        if v is None:
-            return "-"
-        if isinstance(v, float):
-            return f"{v:.3g}"
-        return str(v)
-
-    header = "| " + " | ".join(title for _, title in _TABLE_COLUMNS) + " |"
-    rule = "|" + "|".join("---" for _ in _TABLE_COLUMNS) + "|"
-    body = ["| " + " | ".join(cell(getattr(m, key)) for key, _ in _TABLE_COLUMNS) + " |" for m in rows]
-    return "\n".join([header, rule, *body])
+    return _native._metrics_table(rows, markdown=markdown)

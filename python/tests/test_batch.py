@@ -1,5 +1,6 @@
 """Batch decisions: the same commands as one decision per row, any numeric dtype or nested
-lists accepted, the GIL released while Rust decides in parallel."""
+lists accepted, the GIL released while Rust decides in parallel. A batch is a call of the
+swarm façade (`Swarm`): rows are agents, secondaries its movers and obstacles."""
 
 from __future__ import annotations
 
@@ -28,6 +29,13 @@ def circle(n: int, radius: float, columns: int = 10) -> np.ndarray:
     return s[:, :columns]
 
 
+def toward_goal(position, goal, limits: iv.Limits, dt: float) -> iv.Command:
+    """The preferred command of an agent with a goal (the swarm's): straight to it at up to
+    speed_max, at most yaw_rate_max · distance / 2 so its turning circle fits."""
+    distance = float(np.linalg.norm(np.asarray(goal, dtype=float) - np.asarray(position, dtype=float)))
+    return iv.Command.toward(position, goal, min(limits.speed_max, limits.yaw_rate_max * distance / 2.0), dt)
+
+
 def one_by_one(states: np.ndarray, extra=(), mutual=True, preferred=None, config=CONFIG):
     """Each row decided by `decide` against the extra secondaries and the other rows."""
     out = []
@@ -36,7 +44,7 @@ def one_by_one(states: np.ndarray, extra=(), mutual=True, preferred=None, config
         radius = r[6] if len(r) > 6 else 0.5
         agent = iv.Agent(state, LIM, radius)
         if len(r) == 10:
-            pref = iv.Command.toward(r[:3], r[7:10], LIM.speed_max, config.dt)
+            pref = toward_goal(r[:3], r[7:10], LIM, config.dt)
         elif preferred is not None:
             pref = iv.Command(*preferred[i])
         else:
@@ -70,6 +78,75 @@ def test_preferred_commands_and_independent_rows() -> None:
     np.testing.assert_array_equal(got, one_by_one(s, mutual=False, preferred=preferred))
     # Nobody around: each row takes its preferred command, clamped to its admissible box.
     assert np.all(got[:, 0] <= 2.0)
+
+
+def test_goal_columns_slow_near_the_goal() -> None:
+    """With goal columns the preferred command is the swarm's: top speed far from the goal,
+    `yaw_rate_max · distance / 2` within 2 speed_max / yaw_rate_max of it (here 2 m), so the
+    turning circle fits (else a vehicle that cannot turn on the spot circles its goal)."""
+    s = circle(8, 4.0)
+    s[:, 3] = 0.5  # speeds 0.25 to 0.75 one step away
+    s[:, 7:10] = s[:, 0:3] + np.array([0.5, -0.25, 0.0])  # goals 0.56 m away
+    got = iv.decide_batch(s, LIM, CONFIG, mutual=False)
+    np.testing.assert_array_equal(got, one_by_one(s, mutual=False))
+    distance = math.hypot(0.5, 0.25)
+    for r, c in zip(s, got):
+        want = iv.Command.toward(r[:3], r[7:10], LIM.yaw_rate_max * distance / 2.0, CONFIG.dt)
+        assert tuple(c) == tuple(iv.decide(iv.Agent(iv.AgentState(r[:3], r[3], r[4], r[5]), LIM, r[6]), want, [], CONFIG).command)
+        assert c[0] == want.speed == pytest.approx(distance) and want.speed < LIM.speed_max
+
+
+def test_every_secondary_type_maps_to_the_swarm() -> None:
+    """Spheres and boxes become the swarm's obstacles; constant-velocity, waypoint and random
+    movers its movers: a batch against them equals one decision per row against them."""
+    s = circle(12, 5.0)
+    lim = LIM
+    extra = [
+        iv.Secondary.sphere((0.0, 0.0, 0.0), 1.0),
+        iv.Secondary.aabb((4.0, -1.0, -1.0), (4.5, 1.0, 1.0)),
+        iv.Secondary.constant_velocity((-3.5, 3.0, 0.0), ((0.9, 1.1), (-0.1, 0.1), 0.0), 0.4),
+        iv.Secondary.waypoints([(0.0, (3.0, 3.5, 0.0)), (0.25, (3.0, 3.0, 0.0)), (1.0, (2.0, 2.0, 0.0))], 0.3, 0.05),
+        iv.Secondary.random(iv.AgentState((-3.0, -3.5, 0.0), 1.0, 0.5), lim, CONFIG.dt, 0.3),
+        iv.Secondary.cooperative(iv.AgentState((0.0, -4.2, 0.0), 1.0), lim, CONFIG.dt, 0.3),
+    ]
+    for mutual in (True, False):
+        got, proved, _ = iv.decide_batch(s, lim, CONFIG, secondaries=extra, mutual=mutual, return_flags=True)
+        np.testing.assert_array_equal(got, one_by_one(s, extra, mutual=mutual))
+        assert proved.any()
+
+
+def test_secondaries_the_swarm_cannot_take_are_refused() -> None:
+    s = circle(4, 5.0)
+    shared = iv.Secondary.cooperative(iv.AgentState((0.0, 0.0, 0.0)), LIM, CONFIG.dt, 0.5, iv.Command(1.0, 0.0))
+    with pytest.raises(iv.IntervadeError) as e:
+        iv.decide_batch(s, LIM, CONFIG, secondaries=[iv.Secondary.sphere((9, 9, 9), 1.0), shared])
+    assert e.value.field == "secondaries[1].shared"
+    other_dt = iv.Secondary.random(iv.AgentState((0.0, 0.0, 0.0)), LIM, 0.25, 0.5)
+    with pytest.raises(iv.IntervadeError) as e:
+        iv.decide_batch(s, LIM, CONFIG, secondaries=[other_dt], mutual=False)
+    assert e.value.field == "secondaries[0].dt" and "config.dt" in e.value.reason
+
+
+def test_batch_is_the_facade() -> None:
+    """A batch equals a `Swarm` with the documented settings: one round, undecided
+    neighbours random, the preferred command given (no ORCA, no look-ahead, no buffer), no
+    sensing range; rows in order, then the secondaries."""
+    s = circle(20, 5.0)
+    extra = [iv.Secondary.sphere((0.0, 0.0, 0.0), 1.0), iv.Secondary.constant_velocity((0.0, 4.0, 0.0), (0.0, -1.0, 0.0), 0.4)]
+    config = iv.SwarmConfig(
+        dt=CONFIG.dt, horizon=CONFIG.horizon, margin=CONFIG.margin, method=CONFIG.method, strategy=CONFIG.strategy,
+        max_rounds=1, undecided="random", max_neighbours=len(s) + len(extra), sensing_range=0.0,
+        interval={"steps": list(CONFIG.steps), "grid": CONFIG.grid, "fallback": CONFIG.fallback,
+                  "time_slices": CONFIG.time_slices, "buffer": 0.0, "refine": CONFIG.refine, "anticipation": 0.0,
+                  "preference": "goal", "continuation": CONFIG.continuation})
+    swarm = iv.Swarm(config)
+    for r in s:
+        swarm.add_agent(r[6], LIM, iv.Measured.exact(0.0, r[:3], r[3], r[4], r[5]), goal=r[7:10])
+    swarm.add_sphere((0.0, 0.0, 0.0), 1.0)
+    swarm.add_constant_velocity_mover(0.4, 0.0, (0.0, 4.0, 0.0), (0.0, -1.0, 0.0))
+    out = swarm.decide(0.0)
+    assert out.rounds == 1
+    np.testing.assert_array_equal(iv.decide_batch(s, LIM, CONFIG, secondaries=extra), out.commands())
 
 
 def test_dtype_and_container_conversion() -> None:

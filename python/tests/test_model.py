@@ -92,7 +92,9 @@ def test_sensed_state_and_secondaries() -> None:
 def test_config() -> None:
     c = iv.Config()
     assert (c.method, c.steps, c.strategy, c.fallback, c.dt, c.horizon, c.margin) == (
-        "bisect", (10, 10, 10), "goal_directed", "max_clearance", 0.125, 0.125, 0.0)
+        "bisect", (8, 8, 8), "goal_directed", "max_clearance", 0.125, 0.125, 0.0)
+    # The core's defaults (Config::default(), Method::DEFAULT_*), as the C ABI and CLI give them.
+    assert (c.eps, c.max_boxes, c.time_slices, c.grid, c.refine, c.continuation) == (0.05, 256, 16, 5, True, "hold")
     # The horizon defaults to the step.
     assert iv.Config(dt=0.5).horizon == 0.5
     p = c.replace(method="paving", eps=0.1, max_boxes=64, strategy="fastest", fallback="brake")

@@ -156,8 +156,57 @@ def test_compare_tiny() -> None:
     assert all(r.metrics.method == m for m, r in results.items())
     assert results["bisect"].metrics.guarantee_violations == 0
     table = iv.metrics_table(results)
-    assert table.count("\n") == 4 and "| orca |" in table
+    assert table.count("\n") == 5 and "| orca |" in table
     assert iv.METHODS == ("seed", "bisect", "paving", "orca", "potential-field", "straight")
+
+
+# Twins of crates/intervade-sim/src/compare.rs and metrics_table.rs, and of the CLI's
+# compare tests: one comparison and one table for both.
+def test_compare_defaults_to_the_simulators_methods() -> None:
+    sc = iv.Scenario.parse(TINY, "tiny.toml")
+    results = iv.compare(sc, steps=2, record_trajectories=False)
+    assert list(results) == ["bisect", "orca", "potential-field", "straight"]
+    assert list(iv.compare(sc, ["potential_field"], steps=1)) == ["potential-field"]
+    with pytest.raises(iv.IntervadeError, match="methods"):
+        iv.compare(sc, ["bisect", "rrt"], steps=1)
+
+
+def test_compare_each_method_once_with_the_same_seed() -> None:
+    sc = iv.Scenario.parse(TINY, "tiny.toml")
+    runs = iv.compare(sc, ["bisect", "straight", "bisect", "orca"], steps=30, seed=9, record_trajectories=False)
+    assert list(runs) == ["bisect", "straight", "orca"]
+    for m, r in runs.items():
+        assert r.method == m and r.metrics.steps <= 30 and r.trajectories.shape[0] == 1
+        assert (r.metrics.scenario, r.metrics.agents) == ("tiny", 2)
+    alone = iv.compare(sc, ["orca"], steps=30, seed=9)["orca"]
+    assert alone.metrics.without_timings() == runs["orca"].metrics.without_timings()
+    assert alone.trajectories.shape[0] == alone.steps + 1
+    # A comparison's run is the run `simulate` makes.
+    direct = iv.simulate(sc, "orca", steps=30, seed=9)
+    assert direct.metrics.without_timings() == alone.metrics.without_timings()
+
+
+def test_metrics_table_columns_and_cells() -> None:
+    sc = iv.Scenario.parse(TINY, "tiny.toml")
+    runs = iv.compare(sc, ["bisect", "straight"], steps=40, record_trajectories=False)
+    md = iv.metrics_table(runs).splitlines()
+    assert md[0] == ("| method | agents | steps | collisions | guarantee violations | min sep ratio | reached "
+                     "| makespan (s) | path ratio | empty free set | µs/agent-step median | µs/agent-step p99 "
+                     "| wall (s) |")
+    assert md[1] == "| " + " | ".join(["---"] * 13) + " |"
+    assert len(md) == 4
+    for line, m in zip(md[2:], (r.metrics for r in runs.values())):
+        cells = line.strip("| ").split(" | ")
+        assert cells[:5] == [m.method, str(m.agents), str(m.steps), str(m.collisions), str(m.guarantee_violations)]
+        assert cells[6] == f"{100 * m.reached_fraction:.1f}%"
+        assert cells[7] == (f"{m.makespan_s:.2f}" if m.reached > 0 else "-")
+        assert cells[9] == str(m.empty_free_set_steps)
+    text = iv.metrics_table([r.metrics for r in runs.values()], markdown=False).splitlines()
+    assert text[0].split()[:3] == ["method", "agents", "steps"]
+    assert set(text[1]) == {"-", " "} and len(text) == 4
+    assert text[2].startswith("bisect ") and text[3].startswith("straight ")
+    with pytest.raises(TypeError, match="rows"):
+        iv.metrics_table([1, 2])
 
 
 def test_simulate_by_name() -> None:

@@ -149,6 +149,16 @@ def test_signatures_match(obj: Any, stubs: List[ast.FunctionDef], drop_self: boo
         assert same(runtime, stub_params(f, drop_self), overloaded), f"runtime {runtime}\nstub    {stub_params(f, drop_self)}"
 
 
+def test_config_stub_defaults_are_the_cores() -> None:
+    """`Config`'s keyword defaults are the core's (pyo3 shows them as `...`): the stub's
+    values must be what `Config()` holds."""
+    init = stub_functions(stub_classes()["Config"].body)["__init__"][0]
+    defaults = {name: d for name, _, d in stub_params(init, True) if d != NO_DEFAULT}
+    held = _native.Config().to_dict()
+    held["horizon"] = None  # None: the step
+    assert {k: defaults[k] for k in held} == held
+
+
 # --- class members ------------------------------------------------------------------------
 
 

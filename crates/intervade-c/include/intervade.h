@@ -4,15 +4,24 @@
  *
  * Contract of every function:
  * - It allocates nothing. Every buffer is the caller's: the workspace (see
- *   intervade_workspace_init) and each output.
+ *   intervade_workspace_init) and each output. Exception: the swarm part
+ *   (intervade_swarm_*, intervade_robot_*), whose state lives in opaque handles the
+ *   library allocates (intervade_swarm_new, intervade_robot_new) and frees
+ *   (intervade_swarm_free, intervade_robot_free). It is always declared here; its symbols
+ *   exist in the default build only (cargo feature `swarm`, which needs std): a library
+ *   built with --no-default-features has the allocation-free part alone.
  * - It returns an intervade_status; INTERVADE_STATUS_OK (0) is success. If `error` is
  *   non-NULL it receives the status, the rejected field (a dotted path such as
- *   "secondaries[2].sensed.speed") and the reason, as NUL-terminated text.
+ *   "secondaries[2].sensed.speed") and the reason, as NUL-terminated text. (The handle
+ *   constructors return the handle, NULL on failure, and the status through `status`; the
+ *   handle destructors return nothing.)
  * - A non-NULL pointer must point to a live, initialised object (array) of its type that
  *   nobody writes during the call. NULL where a value is required is reported as
  *   INTERVADE_STATUS_NULL_POINTER, never dereferenced.
  * - No panic or unwinding crosses the boundary: an internal bug is INTERVADE_STATUS_PANIC.
- * - Thread-safe: no global state. A workspace serves one call at a time.
+ * - Thread-safe: no global state (but intervade_swarm_decide runs on rayon's global thread
+ *   pool). A workspace serves one call at a time; so does a swarm or robot handle (a second,
+ *   concurrent call on one fails with INTERVADE_STATUS_INVALID_ARGUMENT naming the handle).
  */
 
 #ifndef INTERVADE_H
@@ -289,6 +298,217 @@ typedef enum intervade_continuation intervade_continuation;
 typedef uint32_t intervade_continuation;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
+
+/**
+ * How the agents of a swarm choose their commands (`intervade_swarm_config.method`).
+ * The first three are the interval methods (the same codes as `intervade_method`).
+ */
+enum intervade_swarm_method
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * intervade, Algorithm 1 of the seed report as written (not sound).
+   */
+  INTERVADE_SWARM_METHOD_SEED = 0,
+  /**
+   * intervade, sound per-dimension bisection (default).
+   */
+  INTERVADE_SWARM_METHOD_BISECT = 1,
+  /**
+   * intervade, SIVIA paving of the admissible box.
+   */
+  INTERVADE_SWARM_METHOD_PAVING = 2,
+  /**
+   * ORCA (RVO2-3D), its velocity clamped to the limits: no proof.
+   */
+  INTERVADE_SWARM_METHOD_ORCA = 3,
+  /**
+   * Attractive goal and repulsive neighbours, clamped to the limits: no proof.
+   */
+  INTERVADE_SWARM_METHOD_POTENTIAL_FIELD = 4,
+  /**
+   * Straight to the goal, no avoidance.
+   */
+  INTERVADE_SWARM_METHOD_STRAIGHT = 5,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_swarm_method intervade_swarm_method;
+#else
+typedef int32_t intervade_swarm_method;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * What the interval methods are given as the preferred command
+ * (`intervade_swarm_interval_params.preference`).
+ */
+enum intervade_preference
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Straight to the goal at top speed.
+   */
+  INTERVADE_PREFERENCE_GOAL = 0,
+  /**
+   * ORCA's reciprocal velocity, clamped to the limits (default): ORCA proposes, the
+   * interval method proves.
+   */
+  INTERVADE_PREFERENCE_ORCA = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_preference intervade_preference;
+#else
+typedef int32_t intervade_preference;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * How a decider models the cooperative neighbours that decide after it in the same step
+ * (`intervade_swarm_config.undecided`).
+ */
+enum intervade_undecided
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * As braking (default): their own decisions, which know this one's command, cover the
+   * pair. Needs the protocol's rounds.
+   */
+  INTERVADE_UNDECIDED_YIELD = 0,
+  /**
+   * As random within their limits: every decision covers every neighbour on its own.
+   */
+  INTERVADE_UNDECIDED_RANDOM = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_undecided intervade_undecided;
+#else
+typedef int32_t intervade_undecided;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which member of `intervade_target` is meant (`intervade_target.kind`).
+ */
+enum intervade_target_kind
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * `value` is a position to reach: the preferred velocity heads there at top speed.
+   */
+  INTERVADE_TARGET_GOAL = 0,
+  /**
+   * `value` is a velocity to hold (m/s), as RVO2's preferred velocity; zero brakes.
+   */
+  INTERVADE_TARGET_VELOCITY = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_target_kind intervade_target_kind;
+#else
+typedef int32_t intervade_target_kind;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Which shape an `intervade_obstacle` is (`intervade_obstacle.kind`).
+ */
+enum intervade_obstacle_kind
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * A sphere: `center` and `radius`.
+   */
+  INTERVADE_OBSTACLE_SPHERE = 0,
+  /**
+   * An axis-aligned box `[min, max]` (`radius`, usually 0, is added around it).
+   */
+  INTERVADE_OBSTACLE_BOX = 1,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_obstacle_kind intervade_obstacle_kind;
+#else
+typedef int32_t intervade_obstacle_kind;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * How a decision modelled one neighbour, mover or obstacle (`Model`).
+ */
+enum intervade_model
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * A cooperative neighbour that had decided: its shared command over the step.
+   */
+  INTERVADE_MODEL_SHARED = 0,
+  /**
+   * A cooperative neighbour of lower priority, not decided yet, taken to brake: its own
+   * decision, which knows this one's command, covers the pair; this proof does not.
+   */
+  INTERVADE_MODEL_YIELDING = 1,
+  /**
+   * A cooperative neighbour not decided yet, taken as random within its limits.
+   */
+  INTERVADE_MODEL_UNDECIDED = 2,
+  /**
+   * A cooperative neighbour whose last message is late: random from its last known
+   * state, widened by the message's age.
+   */
+  INTERVADE_MODEL_STALE = 3,
+  /**
+   * A non-cooperative mover, random within its declared limits.
+   */
+  INTERVADE_MODEL_RANDOM = 4,
+  /**
+   * A non-cooperative mover at a constant velocity (within a box).
+   */
+  INTERVADE_MODEL_CONSTANT_VELOCITY = 5,
+  /**
+   * A non-cooperative mover on timed waypoints.
+   */
+  INTERVADE_MODEL_WAYPOINTS = 6,
+  /**
+   * A static obstacle.
+   */
+  INTERVADE_MODEL_OBSTACLE = 7,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum intervade_model intervade_model;
+#else
+typedef int32_t intervade_model;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
+ * Opaque handle to one cooperative robot: its id, body, limits, target and settings, and
+ * its last decision. Made by `intervade_robot_new`, freed by `intervade_robot_free`. One
+ * call at a time per handle (a concurrent call fails).
+ */
+typedef struct intervade_robot intervade_robot;
+
+/**
+ * Opaque handle to a swarm: cooperative agents, non-cooperative movers and static
+ * obstacles, each under an id. Made by `intervade_swarm_new`, freed by
+ * `intervade_swarm_free`. One call at a time per handle (a concurrent call fails).
+ */
+typedef struct intervade_swarm intervade_swarm;
 
 /**
  * Opaque handle to an initialised workspace (it is the caller's memory).
@@ -844,6 +1064,316 @@ typedef struct intervade_secondary_result {
 } intervade_secondary_result;
 
 /**
+ * Parameters of the interval methods (`IntervalParams`).
+ */
+typedef struct intervade_swarm_interval_params {
+  /**
+   * Seed and bisect: bisections per dimension (speed, yaw, pitch), each <= 64.
+   */
+  size_t steps[3];
+  /**
+   * Paving: smallest box width relative to the admissible box.
+   */
+  double eps;
+  /**
+   * Paving: most boxes tested.
+   */
+  size_t max_boxes;
+  /**
+   * Seed and bisect: candidates per dimension over the admissible box, 1..=16.
+   */
+  size_t grid;
+  /**
+   * An `intervade_fallback` value: what the core does when nothing is proved free.
+   */
+  int32_t fallback;
+  /**
+   * Time slices per inclusion test, 1..=32.
+   */
+  size_t time_slices;
+  /**
+   * Extra clearance (m) a decision first tries to keep, on top of `margin`.
+   */
+  double buffer;
+  /**
+   * Bisect: test candidates inside collision boxes on their own: 0 or 1.
+   */
+  int32_t refine;
+  /**
+   * Look-ahead (s) of the goal-directed choice among proved-free commands (preference
+   * goal only); 0: off.
+   */
+  double anticipation;
+  /**
+   * An `intervade_preference` value.
+   */
+  int32_t preference;
+  /**
+   * An `intervade_continuation` value: what a decision assumes of its agent after the
+   * step (with brake, cooperative neighbours are taken to brake after theirs too).
+   */
+  int32_t continuation;
+} intervade_swarm_interval_params;
+
+/**
+ * Parameters of the potential-field method (`PotentialParams`).
+ */
+typedef struct intervade_swarm_potential_params {
+  /**
+   * Neighbours closer than this surface distance repel (m), `> 0`.
+   */
+  double range;
+  /**
+   * Gain of the repulsion (m²/s), `>= 0`.
+   */
+  double gain;
+} intervade_swarm_potential_params;
+
+/**
+ * Parameters of ORCA, the method and the `orca` preference (`OrcaParams`).
+ */
+typedef struct intervade_swarm_orca_params {
+  /**
+   * Time horizon (s) of the velocity obstacles, `> 0`.
+   */
+  double time_horizon;
+  /**
+   * Nearest neighbours taken into account, `>= 1`.
+   */
+  size_t max_neighbours;
+  /**
+   * Half-side (m/s) of the seeded perturbation of the preferred velocity; 0: none.
+   */
+  double perturbation;
+} intervade_swarm_orca_params;
+
+/**
+ * Settings of a swarm (and of a robot): `SwarmConfig`, field for field. Start from
+ * `intervade_swarm_config_default`.
+ */
+typedef struct intervade_swarm_config {
+  /**
+   * Step (s): each command is held this long.
+   */
+  double dt;
+  /**
+   * Look-ahead of the interval methods (s), `>= dt`.
+   */
+  double horizon;
+  /**
+   * Extra distance (m) added to the sum of radii by the interval methods.
+   */
+  double margin;
+  /**
+   * An `intervade_swarm_method` value.
+   */
+  int32_t method;
+  /**
+   * An `intervade_strategy` value: the choice among proved-free commands.
+   */
+  int32_t strategy;
+  /**
+   * Interval-method parameters.
+   */
+  struct intervade_swarm_interval_params interval;
+  /**
+   * Potential-field parameters.
+   */
+  struct intervade_swarm_potential_params potential;
+  /**
+   * ORCA parameters.
+   */
+  struct intervade_swarm_orca_params orca;
+  /**
+   * Seed of the priorities and of ORCA's perturbation.
+   */
+  uint64_t seed;
+  /**
+   * Cap on the priority rounds per decision, `>= 1`.
+   */
+  size_t max_rounds;
+  /**
+   * An `intervade_undecided` value.
+   */
+  int32_t undecided;
+  /**
+   * Most movers given to one decision (the nearest are kept), `>= 1`.
+   */
+  size_t max_neighbours;
+  /**
+   * Movers this close (m) are seen even beyond the interaction range.
+   */
+  double sensing_range;
+} intervade_swarm_config;
+
+/**
+ * A state measured at `time`: every quantity an interval containing the truth at `time`
+ * (`Measured`). An exactly known state has `lo == hi` everywhere.
+ */
+typedef struct intervade_measured {
+  /**
+   * When it was measured (s, the swarm's clock).
+   */
+  double time;
+  /**
+   * Position box, speed, yaw and pitch intervals.
+   */
+  struct intervade_sensed_state state;
+} intervade_measured;
+
+/**
+ * What a cooperative agent wants (`Target`).
+ */
+typedef struct intervade_target {
+  /**
+   * An `intervade_target_kind` value.
+   */
+  int32_t kind;
+  /**
+   * The goal (m) or the preferred velocity (m/s).
+   */
+  struct intervade_vec3 value;
+} intervade_target;
+
+/**
+ * One agent's decision (`AgentDecision`). Its secondaries are read with
+ * `intervade_swarm_decision_against` / `intervade_robot_decision_against`.
+ */
+typedef struct intervade_agent_decision {
+  /**
+   * The agent's id.
+   */
+  uint64_t id;
+  /**
+   * The command to apply for the next step.
+   */
+  struct intervade_command command;
+  /**
+   * Whether `command` is proved free against every secondary of the decision but those
+   * modelled as `INTERVADE_MODEL_YIELDING` (whose own decisions cover the pair). Never
+   * for ORCA, the potential field or straight.
+   */
+  bool proved_free;
+  /**
+   * Nothing was proved free: the fallback chose.
+   */
+  bool fallback;
+  /**
+   * Priority round of the swarm in which it decided (1 for a robot deciding alone).
+   */
+  size_t round;
+  /**
+   * The neighbour list was cut to `max_neighbours`, dropping a mover within the
+   * interaction range: the proof does not cover that mover.
+   */
+  bool capped;
+  /**
+   * Inclusion tests run.
+   */
+  size_t tests;
+  /**
+   * Number of secondaries given to the decision (nearest first, then the obstacles).
+   */
+  size_t against_count;
+  /**
+   * Wall time of the decision (µs).
+   */
+  double micros;
+} intervade_agent_decision;
+
+/**
+ * One robot's message to its neighbours: sent before it decides (`has_command == 0`) and
+ * once it has decided (with the command it took at `state.time`, held for one step).
+ */
+typedef struct intervade_message {
+  /**
+   * The sender's id.
+   */
+  uint64_t id;
+  /**
+   * Its priority for the decision at `state.time` (greater decides first; ties: lower id).
+   */
+  uint64_t priority;
+  /**
+   * Its body radius (m).
+   */
+  double radius;
+  /**
+   * Its declared limits.
+   */
+  struct intervade_limits limits;
+  /**
+   * Its state, measured at `state.time` (the message's time stamp).
+   */
+  struct intervade_measured state;
+  /**
+   * 1 if `command` is set (it has decided), 0 before it decided.
+   */
+  int32_t has_command;
+  /**
+   * The command it took at `state.time`, if `has_command`.
+   */
+  struct intervade_command command;
+  /**
+   * An `intervade_continuation` value: what it does after that step.
+   */
+  int32_t continuation;
+} intervade_message;
+
+/**
+ * A non-cooperative mover the robot senses: anything its declared `limits` allow from its
+ * measured `state` (a random mover).
+ */
+typedef struct intervade_mover {
+  /**
+   * Its id (distinct from the cooperative robots' ids).
+   */
+  uint64_t id;
+  /**
+   * Body radius (m), `>= 0`.
+   */
+  double radius;
+  /**
+   * Its declared limits.
+   */
+  struct intervade_limits limits;
+  /**
+   * Its measured state.
+   */
+  struct intervade_measured state;
+} intervade_mover;
+
+/**
+ * A static obstacle the robot knows.
+ */
+typedef struct intervade_obstacle {
+  /**
+   * Its id.
+   */
+  uint64_t id;
+  /**
+   * An `intervade_obstacle_kind` value.
+   */
+  int32_t kind;
+  /**
+   * Sphere: its radius; box: added around it (m), `>= 0`.
+   */
+  double radius;
+  /**
+   * Sphere: its centre (m).
+   */
+  struct intervade_vec3 center;
+  /**
+   * Box: lower corner (m).
+   */
+  struct intervade_vec3 min;
+  /**
+   * Box: upper corner (m).
+   */
+  struct intervade_vec3 max;
+} intervade_obstacle;
+
+/**
  * Every status, by code.
  */
 #define intervade_status_ALL { INTERVADE_STATUS_OK, INTERVADE_STATUS_NULL_POINTER, INTERVADE_STATUS_MISALIGNED, INTERVADE_STATUS_INVALID_ARGUMENT, INTERVADE_STATUS_CAPACITY, INTERVADE_STATUS_BAD_WORKSPACE, INTERVADE_STATUS_OUT_OF_RANGE, INTERVADE_STATUS_PANIC, }
@@ -881,10 +1411,10 @@ intervade_status intervade_command_velocity(const struct intervade_command *comm
                                             struct intervade_error *error);
 
 /**
- * Writes the core's default settings into `*out`: dt = horizon = 0.125 s, continuation hold,
- * margin 0, bisect with 10 steps per dimension, goal-directed, max-clearance fallback, 4 time
- * slices, grid 5, refine true (paving fields: eps 0.05, 256 boxes, used only if `method` is
- * changed to paving).
+ * Writes the core's default settings (`Config::default()`, `Method::DEFAULT_*`) into `*out`:
+ * dt = horizon = 0.125 s, continuation hold, margin 0, bisect with 8 steps per dimension,
+ * goal-directed, max-clearance fallback, 16 time slices, grid 5, refine true (paving fields:
+ * eps 0.05, 256 boxes, used only if `method` is changed to paving).
  */
 intervade_status intervade_config_default(struct intervade_config *out,
                                           struct intervade_error *error);
@@ -1005,6 +1535,290 @@ intervade_status intervade_workspace_free_box(const struct intervade_workspace *
                                               size_t index,
                                               struct intervade_command_box *out,
                                               struct intervade_error *error);
+
+/**
+ * Writes the swarm's default settings (`SwarmConfig::default()`, converted) into `*out`.
+ */
+intervade_status intervade_swarm_config_default(struct intervade_swarm_config *out,
+                                                struct intervade_error *error);
+
+/**
+ * Writes into `*out` the limits of a holonomic robot (ORCA's sphere) of top speed
+ * `speed_max` deciding every `dt`, in the core's unicycle model (`intervade_swarm::holonomic`):
+ * turn rates so large that one step covers every heading, `pitch_max = π/2`, and
+ * `accel_max = speed_max / dt`. For a planar robot set `pitch_rate_max = pitch_max = 0`.
+ */
+intervade_status intervade_holonomic_limits(double speed_max,
+                                            double dt,
+                                            struct intervade_limits *out,
+                                            struct intervade_error *error);
+
+/**
+ * A new, empty swarm with the settings `*config` (checked: an error names
+ * `config.<field>`). Returns NULL on failure; `*status` (if non-NULL) receives the status
+ * and `*error` (if non-NULL) the details. Free it with `intervade_swarm_free`.
+ */
+struct intervade_swarm *intervade_swarm_new(const struct intervade_swarm_config *config,
+                                            intervade_status *status,
+                                            struct intervade_error *error);
+
+/**
+ * Frees a swarm made by `intervade_swarm_new`, with everything it holds. NULL: nothing.
+ * The pointer must not be used afterwards. A handle in use by a call (another thread) is
+ * not freed.
+ */
+void intervade_swarm_free(struct intervade_swarm *swarm);
+
+/**
+ * Adds a cooperative agent: body radius (m), declared limits, measured state and target;
+ * its id in `*id_out`. Errors name the would-be agent: `agents[<id>].radius`,
+ * `agents[<id>].limits.speed_max`, `agents[<id>].state.time`, `agents[<id>].goal`, ...
+ */
+intervade_status intervade_swarm_add_agent(struct intervade_swarm *swarm,
+                                           double radius,
+                                           const struct intervade_limits *limits,
+                                           const struct intervade_measured *state,
+                                           const struct intervade_target *target,
+                                           uint64_t *id_out,
+                                           struct intervade_error *error);
+
+/**
+ * Adds a non-cooperative mover that may do anything its declared `limits` allow from its
+ * measured `state` (a random mover); its id in `*id_out`. Update it each step with
+ * `intervade_swarm_set_random_mover`.
+ */
+intervade_status intervade_swarm_add_random_mover(struct intervade_swarm *swarm,
+                                                  double radius,
+                                                  const struct intervade_limits *limits,
+                                                  const struct intervade_measured *state,
+                                                  uint64_t *id_out,
+                                                  struct intervade_error *error);
+
+/**
+ * Adds a non-cooperative mover at a constant velocity within the box `*velocity` (m/s),
+ * from the position box `*position` measured at `time` (s); its id in `*id_out`.
+ */
+intervade_status intervade_swarm_add_constant_velocity_mover(struct intervade_swarm *swarm,
+                                                             double radius,
+                                                             double time,
+                                                             const struct intervade_ibox3 *position,
+                                                             const struct intervade_ibox3 *velocity,
+                                                             uint64_t *id_out,
+                                                             struct intervade_error *error);
+
+/**
+ * Adds a non-cooperative mover along straight segments between `len` timed waypoints
+ * (`t` on the swarm's clock, strictly increasing; still before the first and after the
+ * last), followed within `tolerance` (m); its id in `*id_out`. The array is copied.
+ */
+intervade_status intervade_swarm_add_waypoints_mover(struct intervade_swarm *swarm,
+                                                     double radius,
+                                                     const struct intervade_waypoint *points,
+                                                     size_t len,
+                                                     double tolerance,
+                                                     uint64_t *id_out,
+                                                     struct intervade_error *error);
+
+/**
+ * Adds a static sphere of `radius` (m) around `center`; its id in `*id_out`.
+ */
+intervade_status intervade_swarm_add_sphere(struct intervade_swarm *swarm,
+                                            struct intervade_vec3 center,
+                                            double radius,
+                                            uint64_t *id_out,
+                                            struct intervade_error *error);
+
+/**
+ * Adds a static axis-aligned box `[min, max]`; its id in `*id_out`.
+ */
+intervade_status intervade_swarm_add_box(struct intervade_swarm *swarm,
+                                         struct intervade_vec3 min,
+                                         struct intervade_vec3 max,
+                                         uint64_t *id_out,
+                                         struct intervade_error *error);
+
+/**
+ * Removes the agent, mover or obstacle `id` (its id is not reused). An unknown or removed
+ * id is `INTERVADE_STATUS_INVALID_ARGUMENT` on `agents[<id>]`.
+ */
+intervade_status intervade_swarm_remove(struct intervade_swarm *swarm,
+                                        uint64_t id,
+                                        struct intervade_error *error);
+
+/**
+ * Sets agent `id`'s measured state (each quantity may be an interval).
+ */
+intervade_status intervade_swarm_set_state(struct intervade_swarm *swarm,
+                                           uint64_t id,
+                                           const struct intervade_measured *state,
+                                           struct intervade_error *error);
+
+/**
+ * Sets agent `id`'s target to the goal `goal` (m).
+ */
+intervade_status intervade_swarm_set_goal(struct intervade_swarm *swarm,
+                                          uint64_t id,
+                                          struct intervade_vec3 goal,
+                                          struct intervade_error *error);
+
+/**
+ * Sets agent `id`'s target to the preferred velocity `velocity` (m/s), as RVO2's.
+ */
+intervade_status intervade_swarm_set_preferred_velocity(struct intervade_swarm *swarm,
+                                                        uint64_t id,
+                                                        struct intervade_vec3 velocity,
+                                                        struct intervade_error *error);
+
+/**
+ * Replaces mover `id`'s motion by a random one from its new measured `state` and declared
+ * `limits` (a mover of any kind may be changed to it).
+ */
+intervade_status intervade_swarm_set_random_mover(struct intervade_swarm *swarm,
+                                                  uint64_t id,
+                                                  const struct intervade_limits *limits,
+                                                  const struct intervade_measured *state,
+                                                  struct intervade_error *error);
+
+/**
+ * Replaces mover `id`'s motion by a constant velocity within `*velocity` from the position
+ * box `*position` measured at `time`.
+ */
+intervade_status intervade_swarm_set_constant_velocity_mover(struct intervade_swarm *swarm,
+                                                             uint64_t id,
+                                                             double time,
+                                                             const struct intervade_ibox3 *position,
+                                                             const struct intervade_ibox3 *velocity,
+                                                             struct intervade_error *error);
+
+/**
+ * Decides every agent's command for the step starting at `now` (s, the swarm's clock),
+ * from the states and targets last set. The priority rounds used go to `*rounds_out`
+ * (NULL: not reported). The decisions, one per agent by increasing id, stay in the handle
+ * until the next call of `intervade_swarm_decide` (a failed call leaves none). The agents
+ * decide in parallel on the library's thread pool (rayon's global pool), within the call.
+ */
+intervade_status intervade_swarm_decide(struct intervade_swarm *swarm,
+                                        double now,
+                                        size_t *rounds_out,
+                                        struct intervade_error *error);
+
+/**
+ * The number of decisions of the last `intervade_swarm_decide` (its number of agents; 0
+ * before the first call and after a failed one) into `*count_out`.
+ */
+intervade_status intervade_swarm_decision_count(const struct intervade_swarm *swarm,
+                                                size_t *count_out,
+                                                struct intervade_error *error);
+
+/**
+ * Decision `index` (0-based, by increasing agent id) of the last `intervade_swarm_decide`
+ * into `*out`; `INTERVADE_STATUS_OUT_OF_RANGE` past the last one.
+ */
+intervade_status intervade_swarm_decision(const struct intervade_swarm *swarm,
+                                          size_t index,
+                                          struct intervade_agent_decision *out,
+                                          struct intervade_error *error);
+
+/**
+ * Secondary `k` (0-based, `< against_count`) of decision `index`: the neighbour's, mover's
+ * or obstacle's id into `*id_out` and how the proof modelled it (an `intervade_model`
+ * value) into `*model_out`. `INTERVADE_STATUS_OUT_OF_RANGE` on `index` or `k` past the end.
+ */
+intervade_status intervade_swarm_decision_against(const struct intervade_swarm *swarm,
+                                                  size_t index,
+                                                  size_t k,
+                                                  uint64_t *id_out,
+                                                  int32_t *model_out,
+                                                  struct intervade_error *error);
+
+/**
+ * A robot `id` (unique among the robots that talk to each other) of body `radius` (m),
+ * declared `limits` and `target`, deciding with the settings `*config` (every robot of a
+ * group must use the same). Returns NULL on failure; `*status` (if non-NULL) receives the
+ * status and `*error` (if non-NULL) the details. Free it with `intervade_robot_free`.
+ */
+struct intervade_robot *intervade_robot_new(uint64_t id,
+                                            double radius,
+                                            const struct intervade_limits *limits,
+                                            const struct intervade_target *target,
+                                            const struct intervade_swarm_config *config,
+                                            intervade_status *status,
+                                            struct intervade_error *error);
+
+/**
+ * Frees a robot made by `intervade_robot_new`. NULL: nothing. The pointer must not be used
+ * afterwards. A handle in use by a call (another thread) is not freed.
+ */
+void intervade_robot_free(struct intervade_robot *robot);
+
+/**
+ * Sets the robot's target (a goal or a preferred velocity).
+ */
+intervade_status intervade_robot_set_target(struct intervade_robot *robot,
+                                            const struct intervade_target *target,
+                                            struct intervade_error *error);
+
+/**
+ * The robot's message before deciding into `*out`: its state `*own` (measured at
+ * `own->time`, the message's time stamp), its priority for that step, no command.
+ */
+intervade_status intervade_robot_announce(const struct intervade_robot *robot,
+                                          const struct intervade_measured *own,
+                                          struct intervade_message *out,
+                                          struct intervade_error *error);
+
+/**
+ * The ids of the cooperative neighbours of higher priority the robot waits for before
+ * deciding at `now`: within its interaction range, with a message of `now` and no command.
+ * Up to `capacity` ids go to `ids_out` (NULL if `capacity` is 0); their total number to
+ * `*count_out`, also when it exceeds `capacity` (then `INTERVADE_STATUS_CAPACITY`).
+ */
+intervade_status intervade_robot_waiting_for(const struct intervade_robot *robot,
+                                             const struct intervade_measured *own,
+                                             const struct intervade_message *messages,
+                                             size_t messages_len,
+                                             const struct intervade_mover *movers,
+                                             size_t movers_len,
+                                             const struct intervade_obstacle *obstacles,
+                                             size_t obstacles_len,
+                                             double now,
+                                             uint64_t *ids_out,
+                                             size_t capacity,
+                                             size_t *count_out,
+                                             struct intervade_error *error);
+
+/**
+ * Decides the robot's command at `now` from its own state `*own`, the latest message of
+ * each cooperative neighbour (`messages`, its own may be among them), the movers it senses
+ * and the obstacles it knows (each array may be NULL when its length is 0). Writes the
+ * decision into `*out` and the message to send into `*message_out` (its state aged to
+ * `now`, its command). Lower-priority neighbours that have not decided are taken as
+ * yielding when `config.undecided` is yield. The decision's secondaries:
+ * `intervade_robot_decision_against`.
+ */
+intervade_status intervade_robot_decide(struct intervade_robot *robot,
+                                        const struct intervade_measured *own,
+                                        const struct intervade_message *messages,
+                                        size_t messages_len,
+                                        const struct intervade_mover *movers,
+                                        size_t movers_len,
+                                        const struct intervade_obstacle *obstacles,
+                                        size_t obstacles_len,
+                                        double now,
+                                        struct intervade_agent_decision *out,
+                                        struct intervade_message *message_out,
+                                        struct intervade_error *error);
+
+/**
+ * Secondary `k` (0-based, `< against_count`) of the robot's last decision: its id into
+ * `*id_out`, how the proof modelled it (an `intervade_model` value) into `*model_out`.
+ * `INTERVADE_STATUS_OUT_OF_RANGE` past the end or before any decision.
+ */
+intervade_status intervade_robot_decision_against(const struct intervade_robot *robot,
+                                                  size_t k,
+                                                  uint64_t *id_out,
+                                                  int32_t *model_out,
+                                                  struct intervade_error *error);
 
 #ifdef __cplusplus
 }  // extern "C"

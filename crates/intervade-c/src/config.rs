@@ -136,9 +136,16 @@ impl intervade_config {
     /// The C form of a core config.
     pub(crate) fn from_core(c: &Config) -> Self {
         let (method, steps, paving_eps, paving_max_boxes) = match c.method {
-            Method::Seed { steps } => (intervade_method::INTERVADE_METHOD_SEED, steps, 0.05, 256),
-            Method::Bisect { steps } => (intervade_method::INTERVADE_METHOD_BISECT, steps, 0.05, 256),
-            Method::Paving { eps, max_boxes } => (intervade_method::INTERVADE_METHOD_PAVING, [10; 3], eps, max_boxes),
+            // The fields of the other methods hold the core's defaults.
+            Method::Seed { steps } => {
+                (intervade_method::INTERVADE_METHOD_SEED, steps, Method::DEFAULT_EPS, Method::DEFAULT_MAX_BOXES)
+            }
+            Method::Bisect { steps } => {
+                (intervade_method::INTERVADE_METHOD_BISECT, steps, Method::DEFAULT_EPS, Method::DEFAULT_MAX_BOXES)
+            }
+            Method::Paving { eps, max_boxes } => {
+                (intervade_method::INTERVADE_METHOD_PAVING, Method::DEFAULT_STEPS, eps, max_boxes)
+            }
         };
         let strategy = match c.strategy {
             Strategy::GoalDirected => intervade_strategy::INTERVADE_STRATEGY_GOAL_DIRECTED,
@@ -180,10 +187,10 @@ pub(crate) fn continuation_code(c: Continuation) -> intervade_continuation {
     }
 }
 
-/// Writes the core's default settings into `*out`: dt = horizon = 0.125 s, continuation hold,
-/// margin 0, bisect with 10 steps per dimension, goal-directed, max-clearance fallback, 4 time
-/// slices, grid 5, refine true (paving fields: eps 0.05, 256 boxes, used only if `method` is
-/// changed to paving).
+/// Writes the core's default settings (`Config::default()`, `Method::DEFAULT_*`) into `*out`:
+/// dt = horizon = 0.125 s, continuation hold, margin 0, bisect with 8 steps per dimension,
+/// goal-directed, max-clearance fallback, 16 time slices, grid 5, refine true (paving fields:
+/// eps 0.05, 256 boxes, used only if `method` is changed to paving).
 #[no_mangle]
 pub extern "C" fn intervade_config_default(
     out: *mut intervade_config,

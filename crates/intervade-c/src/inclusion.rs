@@ -90,8 +90,8 @@ pub extern "C" fn intervade_test_box_secondary(
         let config = crate::ptr::read(config, "config")?.to_core()?;
         crate::ptr::check_out(out, "out")?;
         let prepared = s.prepare(config.horizon).map_err(|e| Failure::core("secondary", e))?;
-        // Sum of radii plus margin, rounded up as the core's decision does: never underestimated.
-        let reach = ((agent.radius + prepared.radius).next_up() + config.margin).next_up();
+        // The core's contact distance, as its decision uses it: never underestimated.
+        let reach = intervade_core::model::contact_distance(agent.radius, prepared.radius, config.margin);
         let motion = primary_motion(&agent, &b, &config);
         let r = test_motion_secondary(&motion, &prepared, reach, config.horizon, config.time);
         crate::ptr::write(out, "out", inclusion_code(r))

@@ -63,3 +63,8 @@ pub use workspace::{
 
 /// The core crate this ABI wraps, for Rust users of the rlib.
 pub use intervade_core as core_api;
+
+// Last: cbindgen keeps the source order, so the swarm part is the header's last section.
+/// The swarm façade and the per-robot decision (`intervade_swarm_*`, `intervade_robot_*`): std, handles.
+#[cfg(feature = "swarm")]
+pub mod swarm;

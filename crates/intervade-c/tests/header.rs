@@ -27,3 +27,29 @@ fn committed_header_is_current() {
         "include/intervade.h is stale: run `INTERVADE_UPDATE_HEADER=1 cargo test -p intervade-c --test header`"
     );
 }
+
+/// The defaults the header documents for `intervade_config_default` are the core's.
+#[test]
+fn documented_defaults_are_the_cores() {
+    use intervade_core::{Config, Method};
+    // What cbindgen writes (the committed header is that, by the test above).
+    let header = generate();
+    let (before, _) = header.split_once("intervade_config_default(").expect("the header declares it");
+    let comment = before.rsplit("/**").next().unwrap_or_default();
+    // One line of prose: the comment's lines without their ` * ` prefixes.
+    let text: Vec<&str> = comment.lines().map(|l| l.trim().trim_start_matches('*').trim()).collect();
+    let text = text.join(" ");
+    let c = Config::default();
+    assert_eq!(c.method, Method::bisect());
+    for fact in [
+        format!("dt = horizon = {} s", c.dt),
+        format!("bisect with {} steps per dimension", Method::DEFAULT_STEPS[0]),
+        format!("{} time slices", c.time.max_slices),
+        format!("grid {}", c.grid),
+        format!("eps {}, {} boxes", Method::DEFAULT_EPS, Method::DEFAULT_MAX_BOXES),
+    ] {
+        assert!(text.contains(&fact), "the comment of intervade_config_default lacks {fact:?}: {text}");
+    }
+    assert!(Method::DEFAULT_STEPS.iter().all(|&n| n == Method::DEFAULT_STEPS[0]));
+    assert_eq!(c.horizon, c.dt);
+}

@@ -125,7 +125,8 @@ fn the_fast_path_term_reaches_n() {
     // all n, each free one costs one more test (of U), the last one the full bisection.
     let a = agent(0.5);
     let config = Config::default();
-    let steps: usize = non_point_dims(&a).iter().map(|&d| [10, 10, 10][d]).sum();
+    let Method::Bisect { steps } = config.method else { panic!("the default method is bisect") };
+    let steps: usize = non_point_dims(&a).iter().map(|&d| steps[d]).sum();
     for n in [2, 5, 8] {
         let mut around = vec![near_but_free(); n - 1];
         around.push(everywhere());

@@ -83,8 +83,8 @@ pub struct CompareArgs {
     /// Scenario and overrides.
     #[command(flatten)]
     pub scenario: ScenarioArgs,
-    /// Comma-separated methods.
-    #[arg(long, value_delimiter = ',', default_value = "bisect,orca,potential-field,straight")]
+    /// Comma-separated methods (default: the simulator's comparison, as Python's `compare`).
+    #[arg(long, value_delimiter = ',', default_value = DEFAULT_COMPARE_METHODS.as_str())]
     pub methods: Vec<String>,
     /// Write per-method figures and compare.json / compare.md here.
     #[arg(long, value_name = "DIR")]
@@ -93,3 +93,8 @@ pub struct CompareArgs {
     #[arg(long)]
     pub json: bool,
 }
+
+/// The simulator's default methods of a comparison, comma-separated.
+static DEFAULT_COMPARE_METHODS: std::sync::LazyLock<String> = std::sync::LazyLock::new(|| {
+    intervade_sim::DEFAULT_COMPARE_METHODS.iter().map(|m| m.name()).collect::<Vec<_>>().join(",")
+});

@@ -5,14 +5,12 @@ mod cli_error;
 mod compare;
 mod free;
 mod input;
-mod metrics_table;
 mod plot;
 mod problem;
 mod run;
 mod scenario;
 mod simulate;
 mod table1;
-mod text_table;
 
 use args::{Cli, Command};
 use clap::Parser;

@@ -109,6 +109,36 @@ fn keys(v: &Value) -> Vec<String> {
     k
 }
 
+/// The defaults of the `config` table in docs/cli.md are the core's (`Config::default()`,
+/// `Method::DEFAULT_*`), which the CLI takes for any field left out.
+#[test]
+fn documented_config_defaults_are_the_cores() {
+    use intervade::{Config, Method};
+    let doc = std::fs::read_to_string(Path::new(CRATE).join("../../docs/cli.md")).unwrap_or_default();
+    let c = Config::default();
+    assert_eq!(c.method, Method::bisect());
+    let [r, y, p] = Method::DEFAULT_STEPS;
+    for row in [
+        format!("| `dt` | {} |", c.dt),
+        format!("| `margin` | {} |", c.margin),
+        format!("(steps default `[{r}, {y}, {p}]`"),
+        format!(
+            r#"{{"kind": "paving", "eps": {}, "max_boxes": {}}}` (those are the defaults"#,
+            Method::DEFAULT_EPS,
+            Method::DEFAULT_MAX_BOXES
+        ),
+        format!(
+            "| `time_slices` | {} | time slices per inclusion test, 1..={} |",
+            c.time.max_slices,
+            intervade::inclusion::MAX_SLICES
+        ),
+        format!("| `grid` | {} |", c.grid),
+        format!("| `refine` | `{}` |", c.refine),
+    ] {
+        assert!(doc.contains(&row), "docs/cli.md's config table lacks {row:?}");
+    }
+}
+
 #[test]
 fn documented_example_is_the_shipped_file() {
     let file = json(&std::fs::read_to_string(data("example_problem.json")).unwrap_or_default());
@@ -482,6 +512,32 @@ fn compare_json_has_one_row_per_method() {
         }
         assert_eq!(r["agents"], 3);
     }
+}
+
+#[test]
+fn compare_runs_the_simulators_default_methods() {
+    let out = json(&ok(&["compare", "circle-2d", "--agents", "2", "--steps", "2", "--json"]));
+    let methods: Vec<&str> = out.as_array().into_iter().flatten().filter_map(|r| r["method"].as_str()).collect();
+    assert_eq!(methods, ["bisect", "orca", "potential-field", "straight"]);
+}
+
+#[test]
+fn agents_resizes_generated_and_listed_scenarios() {
+    let dir = scratch("agents");
+    let out = dir.to_str().unwrap_or("");
+    let agents = |name: &str, n: &str| {
+        let m = json(&ok(&["simulate", name, "--agents", n, "--steps", "1", "--json", "--out", out]));
+        m["agents"].as_u64()
+    };
+    // A generated layout: 5 agents in 2 flows (3 a flow, the last one cut).
+    assert_eq!(agents("crossing", "5"), Some(5));
+    // Obstacles are kept; only moving agents count.
+    assert_eq!(agents("obstacles", "2"), Some(2));
+    // A layout without a count (Table 1's six agents): the first ones are kept.
+    assert_eq!(agents("table1", "2"), Some(2));
+    assert_eq!(agents("table1", "50"), Some(6));
+    bad_input(&["simulate", "circle-2d", "--agents", "0", "--out", out], &["--agents", "at least 1"]);
+    bad_input(&["simulate", "obstacles", "--agents", "500", "--out", out], &["layout.width", "too small"]);
 }
 
 #[test]

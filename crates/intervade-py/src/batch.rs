@@ -1,14 +1,20 @@
-//! Batch decisions: one row per agent, decided in parallel (rayon) without the GIL.
+//! Batch decisions: one row per agent, decided by the swarm façade (`intervade_swarm`) with
+//! the GIL released.
 //!
-//! This module converts rows into the core's agents and secondaries and calls
-//! `intervade::decide` once per row; the decision logic (broad phase included) is the core's.
+//! This module converts rows into the swarm's agents and `secondaries` into its movers and
+//! obstacles, with settings that reproduce the report's parallel reading, and calls
+//! `Swarm::decide` (or, with `mutual=False`, `Robot::decide` per row); the decision logic,
+//! the broad phase (a grid: O(N)) included, is the swarm's and the core's.
 
 use crate::decide::{secondaries_arg, PyConfig};
 use crate::model::PyLimits;
-use crate::secondary::OwnedSecondary;
-use intervade::decide::{Buffers, SecondaryResult};
-use intervade::secondary::{Motion, RandomMover, SensedState};
-use intervade::{Agent, AgentState, Command, CommandBox, Config, Limits, Secondary, Vec3};
+use crate::secondary::{OwnedMotion, OwnedSecondary};
+use intervade::secondary::{Motion, Obstacle as Shape, Waypoint};
+use intervade::{Agent, AgentState, Command, Config, Limits, Method, Vec3};
+use intervade_swarm::{
+    IntervalParams, Measured, MethodKind, Mover, MoverMotion, Obstacle, Preference, Robot, Surroundings, Swarm,
+    SwarmConfig, SwarmError, Target, TimedPoint, UndecidedModel,
+};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLike2};
 use pyo3::prelude::*;
@@ -36,6 +42,19 @@ impl From<BatchError> for PyErr {
     }
 }
 
+/// The swarm's error with its ids named as the caller's arguments: agent `k < rows` is
+/// `states[k]`, entity `rows + j` is `secondaries[j]`.
+fn renamed(rows: usize) -> impl Fn(SwarmError) -> BatchError {
+    move |e| {
+        let named = e.field.strip_prefix("agents[").and_then(|rest| {
+            let (k, tail) = rest.split_once(']')?;
+            let k: usize = k.parse().ok()?;
+            Some(if k < rows { format!("states[{k}]{tail}") } else { format!("secondaries[{}]{tail}", k - rows) })
+        });
+        BatchError::new(named.unwrap_or(e.field), e.reason)
+    }
+}
+
 /// Everything a batch reads, owned by Rust (no Python object): rows and settings.
 pub struct BatchInput {
     rows: Array2<f64>,
@@ -44,59 +63,138 @@ pub struct BatchInput {
     radius: f64,
     extra: Vec<OwnedSecondary>,
     config: Config,
-    paving_boxes: usize,
     mutual: bool,
-}
-
-/// One row converted: the agent, its preferred command, and itself as a random mover.
-type Row = (Agent, Command, Option<Secondary<'static>>);
-
-/// A batch ready to run: agents, preferred commands, secondaries.
-struct Batch<'a> {
-    agents: Vec<Agent>,
-    preferred: Vec<Command>,
-    /// Each row as a random mover, for the other rows (empty unless mutual).
-    movers: Vec<Secondary<'static>>,
-    extra: &'a [OwnedSecondary],
-    config: Config,
-    paving_boxes: usize,
 }
 
 /// One row's outcome: command, proved free, fallback used.
 pub type Outcome = (Command, bool, bool);
 
+/// One row converted: radius, state, target.
+struct Row {
+    radius: f64,
+    state: AgentState,
+    target: Target,
+}
+
+/// What a secondary is in the swarm.
+enum Entity {
+    Mover(f64, MoverMotion),
+    Obstacle(Shape, f64),
+}
+
+/// The swarm's settings that reproduce the report's parallel reading with the core's
+/// `config`: one round where everyone decides at once (`max_rounds = 1`), undecided
+/// neighbours random within their limits, the preferred command given to the strategy
+/// (`preference = "goal"`), no look-ahead in the choice (`anticipation = 0`), no buffer, no
+/// sensing beyond the interaction range, and `max_neighbours` = every other entity of the
+/// batch (rows + secondaries), so the neighbour list is never cut.
+fn swarm_config(config: &Config, entities: usize) -> Result<SwarmConfig, BatchError> {
+    let mut interval = IntervalParams {
+        grid: config.grid,
+        fallback: config.fallback,
+        time_slices: config.time.max_slices,
+        buffer: 0.0,
+        refine: config.refine,
+        anticipation: 0.0,
+        preference: Preference::Goal,
+        continuation: config.continuation,
+        ..IntervalParams::default()
+    };
+    let method = match config.method {
+        Method::Seed { steps } => {
+            interval.steps = steps;
+            MethodKind::Seed
+        }
+        Method::Bisect { steps } => {
+            interval.steps = steps;
+            MethodKind::Bisect
+        }
+        Method::Paving { eps, max_boxes } => {
+            (interval.eps, interval.max_boxes) = (eps, max_boxes);
+            MethodKind::Paving
+        }
+    };
+    let c = SwarmConfig {
+        dt: config.dt,
+        horizon: config.horizon,
+        margin: config.margin,
+        method,
+        strategy: config.strategy,
+        interval,
+        seed: 0,
+        max_rounds: 1,
+        undecided: UndecidedModel::Random,
+        max_neighbours: entities.max(1),
+        sensing_range: 0.0,
+        ..SwarmConfig::default()
+    };
+    // Each decision runs the core with exactly the configuration given.
+    if c.core() != *config {
+        return Err(BatchError::new("config", "has a setting the swarm cannot take (a bug of the bindings)"));
+    }
+    Ok(c)
+}
+
+/// A secondary as a swarm mover or obstacle, at time 0 (the batch's now); `dt` is the
+/// step every random mover of the swarm changes command at.
+fn entity(s: &OwnedSecondary, j: usize, dt: f64) -> Result<Entity, BatchError> {
+    let field = format!("secondaries[{j}]");
+    let random = |r: &intervade::secondary::RandomMover| {
+        if r.dt != dt {
+            let reason = format!("a random mover's dt ({}) must equal config.dt ({dt}): the swarm models random movers changing command every config.dt", r.dt);
+            return Err(BatchError::new(format!("{field}.dt"), reason));
+        }
+        Ok(Entity::Mover(
+            s.radius,
+            MoverMotion::Random { state: Measured { time: 0.0, state: r.state }, limits: r.limits },
+        ))
+    };
+    let path = |points: &[Waypoint], tolerance: f64| {
+        let points = points.iter().map(|w| TimedPoint { t: w.t, position: w.position }).collect();
+        Entity::Mover(s.radius, MoverMotion::Waypoints { points, tolerance })
+    };
+    match &s.motion {
+        OwnedMotion::Plain(Motion::Static(shape)) => Ok(Entity::Obstacle(*shape, s.radius)),
+        OwnedMotion::Plain(Motion::ConstantVelocity(cv)) => Ok(Entity::Mover(
+            s.radius,
+            MoverMotion::ConstantVelocity { time: 0.0, position: cv.position, velocity: cv.velocity },
+        )),
+        OwnedMotion::Plain(Motion::Random(r)) => random(r),
+        OwnedMotion::Plain(Motion::Cooperative(c)) if c.shared.is_none() => random(&c.mover),
+        OwnedMotion::Plain(Motion::Cooperative(_)) => Err(BatchError::new(
+            format!("{field}.shared"),
+            "a cooperative neighbour with a shared command cannot be a batch secondary (the swarm shares commands among its own rows only): use decide(), or Secondary.random",
+        )),
+        OwnedMotion::Plain(Motion::Waypoints(w)) => Ok(path(w.points, w.tolerance)),
+        OwnedMotion::Waypoints { points, tolerance } => Ok(path(points, *tolerance)),
+    }
+}
+
 impl BatchInput {
-    /// Row `i` as the core's agent, preferred command and (if mutual) random mover.
+    /// Row `i`: radius, state and target.
     fn row(&self, i: usize) -> Result<Row, BatchError> {
         let r = self.rows.row(i);
         let k = r.len();
         let at = |e| BatchError::at(i, e);
-        let dt = self.config.dt;
         let position = Vec3::new(r[0], r[1], r[2]);
         let state = AgentState::new(position, r[3], r[4], r[5]).map_err(at)?;
         let agent = Agent::new(state, self.limits, if k >= 7 { r[6] } else { self.radius }).map_err(at)?;
-        let c = match (k, &self.preferred) {
+        let target = match (k, &self.preferred) {
             (10, _) => {
                 let goal = Vec3::new(r[7], r[8], r[9]);
                 if !goal.is_finite() {
                     return Err(at(intervade::Error::new("goal", "must be finite (not NaN or infinite)")));
                 }
-                Command::toward(position, goal, self.limits.speed_max, dt)
+                Target::Goal(goal)
             }
-            (_, Some(p)) => Command::new(p[(i, 0)], p[(i, 1)], p[(i, 2)]),
-            _ => Command::new(state.speed, state.yaw, state.pitch),
+            (_, Some(p)) => Target::Command(Command::new(p[(i, 0)], p[(i, 1)], p[(i, 2)])),
+            _ => Target::Command(Command::new(state.speed, state.yaw, state.pitch)),
         };
-        let mover = if self.mutual {
-            let mover = RandomMover { state: SensedState::exact(&state), limits: self.limits, dt };
-            Some(Secondary::new(Motion::Random(mover), agent.radius).map_err(at)?)
-        } else {
-            None
-        };
-        Ok((agent, c, mover))
+        Ok(Row { radius: agent.radius, state, target })
     }
 
-    /// Converts the rows and decides every row (in parallel): the whole batch,
-    /// from Rust-owned rows to commands.
+    /// Converts the rows and decides every row (in parallel): the whole batch, from
+    /// Rust-owned rows to commands.
     pub fn decide(&self) -> Result<Vec<Outcome>, BatchError> {
         let (n, k) = self.rows.dim();
         if !matches!(k, 6 | 7 | 10) {
@@ -114,68 +212,55 @@ impl BatchInput {
             }
         }
         self.config.validate().map_err(|e| BatchError::new(e.field, e.reason))?;
-        let mut batch = Batch {
-            agents: Vec::with_capacity(n),
-            preferred: Vec::with_capacity(n),
-            movers: Vec::with_capacity(if self.mutual { n } else { 0 }),
-            extra: &self.extra,
-            config: self.config,
-            paving_boxes: self.paving_boxes,
-        };
-        for i in 0..n {
-            let (agent, c, mover) = self.row(i)?;
-            batch.agents.push(agent);
-            batch.preferred.push(c);
-            batch.movers.extend(mover);
+        let rows = (0..n).map(|i| self.row(i)).collect::<Result<Vec<Row>, _>>()?;
+        let extra =
+            self.extra.iter().enumerate().map(|(j, s)| entity(s, j, self.config.dt)).collect::<Result<Vec<_>, _>>()?;
+        let config = swarm_config(&self.config, n + extra.len())?;
+        // The swarm checks every entity as it joins and gives the ids: the rows (if mutual),
+        // then the secondaries. Alone, rows are robots 0..n and the secondaries n.. .
+        let rename = renamed(n);
+        let rename_extra = renamed(if self.mutual { n } else { 0 });
+        let mut swarm = Swarm::new(config).map_err(&rename)?;
+        if self.mutual {
+            for r in &rows {
+                swarm.add_agent(r.radius, self.limits, Measured::exact(0.0, &r.state), r.target).map_err(&rename)?;
+            }
         }
-        batch.run().map_err(|(i, e)| BatchError::new(format!("states[{i}].decision.{}", e.field), e.reason))
-    }
-}
-
-impl Batch<'_> {
-    /// Decides every row in parallel: row `i` against the shared secondaries and, if mutual,
-    /// every other row as a random mover (the core's broad phase skips the far ones).
-    fn run(&self) -> Result<Vec<Outcome>, (usize, intervade::Error)> {
-        let n = self.agents.len();
-        let capacity = self.extra.len() + self.movers.len();
-        let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
-        let extra = self.extra.len();
-        (0..n)
-            .into_par_iter()
-            .map_init(
-                || {
-                    // Per-job buffers, reused by every row the job decides. `around` holds the
-                    // shared secondaries, then every mover but the one of row `excluded`, in
-                    // row order (moving the gap costs one copy per row between two rows).
-                    let mut around: Vec<Secondary> = Vec::with_capacity(capacity);
-                    around.extend(self.extra.iter().map(OwnedSecondary::core_unchecked));
-                    around.extend(self.movers.iter().skip(1).copied());
-                    let prepared = vec![None; capacity];
-                    let results = vec![SecondaryResult::default(); capacity];
-                    let boxes = (vec![empty; self.paving_boxes], vec![empty; self.paving_boxes]);
-                    (around, 0usize, prepared, results, boxes)
-                },
-                |(around, excluded, prepared, results, (free, stack)), i| {
-                    if !self.movers.is_empty() {
-                        // Slot `extra + j` holds mover j below the gap, mover j + 1 from it on.
-                        for j in i.min(*excluded)..i.max(*excluded) {
-                            around[extra + j] = if i > *excluded { self.movers[j] } else { self.movers[j + 1] };
-                        }
-                        *excluded = i;
-                    }
-                    let buffers = Buffers { prepared, results, free, stack };
-                    let d = intervade::decide(&self.agents[i], &self.preferred[i], around, &self.config, buffers)
-                        .map_err(|e| (i, e))?;
-                    Ok((d.command, d.proved_free, d.fallback.is_some()))
-                },
-            )
+        let (mut movers, mut obstacles) = (Vec::new(), Vec::new());
+        for (j, e) in extra.into_iter().enumerate() {
+            let id = (n + j) as u64;
+            match e {
+                Entity::Mover(radius, motion) => {
+                    swarm.add_mover(radius, motion.clone()).map_err(&rename_extra)?;
+                    movers.push(Mover { id, radius, motion });
+                }
+                Entity::Obstacle(shape, radius) => {
+                    swarm.add_obstacle(shape, radius).map_err(&rename_extra)?;
+                    obstacles.push(Obstacle { id, shape, radius });
+                }
+            }
+        }
+        if self.mutual {
+            let out = swarm.decide(0.0).map_err(&rename)?;
+            return Ok(out.decisions.iter().map(|d| (d.command, d.proved_free, d.fallback)).collect());
+        }
+        // Each row alone against the secondaries: one robot's decision per row.
+        let around = Surroundings { messages: &[], movers: &movers, obstacles: &obstacles };
+        rows.par_iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let at = |e: SwarmError| BatchError::new(format!("states[{i}].{}", e.field), e.reason);
+                let robot = Robot::new(i as u64, r.radius, self.limits, r.target, config).map_err(at)?;
+                let (d, _) = robot.decide(&Measured::exact(0.0, &r.state), &around, 0.0).map_err(&rename)?;
+                Ok((d.command, d.proved_free, d.fallback))
+            })
             .collect()
     }
 }
 
 /// An (N, k) float64 array from anything NumPy converts (float32, ints, nested lists); a
 /// failed conversion is a wrong type, named by `field`.
-fn array2<'py>(obj: &Bound<'py, PyAny>, field: &str) -> PyResult<PyArrayLike2<'py, f64, AllowTypeChange>> {
+pub fn array2<'py>(obj: &Bound<'py, PyAny>, field: &str) -> PyResult<PyArrayLike2<'py, f64, AllowTypeChange>> {
     if obj.is_instance_of::<pyo3::types::PyString>() {
         return Err(crate::errors::wrong_type(field, "a 2-D array of numbers", obj));
     }
@@ -209,19 +294,11 @@ fn batch_arg(
         None => Vec::new(),
     };
     let config = config.map_or_else(PyConfig::default, |c| c.clone());
-    Ok(BatchInput {
-        rows,
-        preferred,
-        limits: limits.0,
-        radius,
-        extra,
-        config: config.core,
-        paving_boxes: config.paving_boxes(),
-        mutual,
-    })
+    Ok(BatchInput { rows, preferred, limits: limits.0, radius, extra, config: config.core, mutual })
 }
 
-/// Decides the next command of N agents at once, in parallel, with the GIL released.
+/// Decides the next command of N agents at once, in parallel, with the GIL released, through
+/// the swarm façade (`Swarm`; its grid broad phase makes a batch O(N)).
 ///
 /// `states` is an (N, k) array (float64; float32, ints or nested lists are converted), one
 /// row per agent, columns:
@@ -229,13 +306,17 @@ fn batch_arg(
 /// - k = 6: x, y, z (m), speed (m/s), yaw, pitch (rad); radius is `radius`, preferred
 ///   command is `preferred` if given, else the current (speed, yaw, pitch);
 /// - k = 7: the same and the agent's radius (m);
-/// - k = 10: the same and its goal x, y, z: the preferred command is `Command.toward` the
-///   goal at `limits.speed_max`.
+/// - k = 10: the same and its goal x, y, z: the preferred command heads to the goal at up to
+///   `limits.speed_max`, slowing near it so its turning circle fits (at most
+///   `limits.yaw_rate_max · distance / 2`), as `Swarm` agents with a goal do.
 ///
 /// Every agent has `limits`. Each row decides against `secondaries` (shared obstacles or
-/// movers) and, if `mutual`, against every other row as a random mover (anything its limits
-/// allow: sound whatever the others do). `config` defaults to `Config()`; a user-defined
-/// cost is not available here (it would need the GIL): use `decide(..., cost=...)`.
+/// movers: spheres and boxes become the swarm's obstacles; constant-velocity, waypoint and
+/// random movers its movers, a random mover's dt must be config.dt; a cooperative neighbour
+/// with a shared command is refused) and, if `mutual`, against every other row as a random
+/// mover (anything its limits allow: sound whatever the others do), all deciding at once.
+/// `config` defaults to `Config()`; a user-defined cost is not available here (it would need
+/// the GIL): use `decide(..., cost=...)`.
 ///
 /// Returns an (N, 3) float64 array of commands (speed, yaw, pitch); with `return_flags`,
 /// a tuple (commands, proved_free (N,) bool, fallback (N,) bool).
@@ -273,9 +354,9 @@ pub fn decide_batch<'py>(
 }
 
 /// Benchmark entry point: reads and copies the arguments once (as `decide_batch` does), then
-/// runs the batch `repeats` times in Rust only (row conversion and decisions, the same code as
-/// `decide_batch`) and returns each run's wall time (s): no Python object is touched in the
-/// timed part. Same arguments as `decide_batch`.
+/// runs the batch `repeats` times in Rust only (row conversion, the swarm and its decisions,
+/// the same code as `decide_batch`) and returns each run's wall time (s): no Python object
+/// is touched in the timed part. Same arguments as `decide_batch`.
 #[pyfunction]
 #[pyo3(signature = (states, limits, config=None, *, radius=0.5, secondaries=None, preferred=None, mutual=true,
     repeats=5))]

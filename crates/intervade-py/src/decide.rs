@@ -46,11 +46,7 @@ pub struct PyConfig {
 impl PyConfig {
     /// The method's name.
     pub fn method_name(&self) -> &'static str {
-        match self.core.method {
-            Method::Seed { .. } => "seed",
-            Method::Bisect { .. } => "bisect",
-            Method::Paving { .. } => "paving",
-        }
+        method_name(&self.core.method)
     }
 
     /// Paving boxes a decision with this configuration needs.
@@ -65,32 +61,64 @@ impl PyConfig {
 impl Default for PyConfig {
     fn default() -> Self {
         let core = Config::default();
-        Self { core, steps: [10, 10, 10], eps: 0.05, max_boxes: 256 }
+        Self { core, steps: Method::DEFAULT_STEPS, eps: Method::DEFAULT_EPS, max_boxes: Method::DEFAULT_MAX_BOXES }
     }
+}
+
+/// The name of a method.
+fn method_name(m: &Method) -> &'static str {
+    match m {
+        Method::Seed { .. } => "seed",
+        Method::Bisect { .. } => "bisect",
+        Method::Paving { .. } => "paving",
+    }
+}
+
+// The keyword defaults of `Config`: the core's (`Config::default()`, `Method::DEFAULT_*`),
+// converted, never written here.
+fn default_method() -> String {
+    method_name(&Config::default().method).to_string()
+}
+fn default_steps() -> (i64, i64, i64) {
+    let [r, y, p] = Method::DEFAULT_STEPS.map(|n| i64::try_from(n).unwrap_or(i64::MAX));
+    (r, y, p)
+}
+fn default_max_boxes() -> i64 {
+    i64::try_from(Method::DEFAULT_MAX_BOXES).unwrap_or(i64::MAX)
+}
+fn default_time_slices() -> i64 {
+    i64::try_from(Config::default().time.max_slices).unwrap_or(i64::MAX)
+}
+fn default_grid() -> i64 {
+    i64::try_from(Config::default().grid).unwrap_or(i64::MAX)
 }
 
 #[pymethods]
 impl PyConfig {
     #[new]
-    #[pyo3(signature = (*, method="bisect", steps=(10, 10, 10), eps=0.05, max_boxes=256, strategy="goal_directed",
-        fallback="max_clearance", dt=0.125, horizon=None, continuation="hold", margin=0.0, time_slices=4, grid=5,
-        refine=true))]
+    #[pyo3(signature = (*, method=default_method(), steps=default_steps(), eps=Method::DEFAULT_EPS,
+        max_boxes=default_max_boxes(), strategy=name_of(&Config::default().strategy),
+        fallback=name_of(&Config::default().fallback), dt=Config::default().dt, horizon=None,
+        continuation=name_of(&Config::default().continuation), margin=Config::default().margin,
+        time_slices=default_time_slices(), grid=default_grid(), refine=Config::default().refine))]
     #[allow(clippy::too_many_arguments)]
     fn new(
-        method: &str,
+        method: String,
         steps: (i64, i64, i64),
         eps: f64,
         max_boxes: i64,
-        strategy: &str,
-        fallback: &str,
+        strategy: String,
+        fallback: String,
         dt: f64,
         horizon: Option<f64>,
-        continuation: &str,
+        continuation: String,
         margin: f64,
         time_slices: i64,
         grid: i64,
         refine: bool,
     ) -> PyResult<Self> {
+        let (method, strategy, fallback, continuation) =
+            (method.as_str(), strategy.as_str(), fallback.as_str(), continuation.as_str());
         let steps = [count("config.steps", steps.0)?, count("config.steps", steps.1)?, count("config.steps", steps.2)?];
         let max_boxes = count("config.max_boxes", max_boxes)?;
         let method = match method {

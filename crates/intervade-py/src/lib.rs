@@ -8,14 +8,21 @@
 //! become `TypeError` naming the field. The API and the stubs: `docs/python.md`,
 //! `python/intervade/_native.pyi`.
 
+mod agent_decision;
 mod batch;
+mod compare;
 mod convert;
 mod decide;
 mod errors;
 mod json;
+mod message;
 mod model;
+mod mover;
+mod robot;
 mod secondary;
 mod sim;
+mod swarm;
+mod swarm_config;
 
 use pyo3::prelude::*;
 
@@ -51,5 +58,17 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<sim::PyMetrics>()?;
     m.add_class::<sim::PySimulation>()?;
     m.add_class::<sim::PyScenario>()?;
+    m.add_class::<swarm_config::PySwarmConfig>()?;
+    m.add_class::<message::PyMeasured>()?;
+    m.add_class::<message::PyMessage>()?;
+    m.add_class::<agent_decision::PyAgainst>()?;
+    m.add_class::<agent_decision::PyAgentDecision>()?;
+    m.add_class::<mover::PyMover>()?;
+    m.add_class::<mover::PyObstacle>()?;
+    m.add_class::<robot::PyRobot>()?;
+    m.add_class::<swarm::PyOutcome>()?;
+    m.add_class::<swarm::PySwarm>()?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::metrics_table, m)?)?;
     Ok(())
 }

@@ -1,35 +1,18 @@
 //! The simulator: configuration, agents, the simulation façade, metrics and scenarios.
 
 use crate::convert::{items, name_of, number, tuple3, vec3};
-use crate::errors::{invalid, scenario as scenario_err, sim as sim_err};
+use crate::errors::{scenario as scenario_err, sim as sim_err};
 use crate::json::{to_json, to_py};
 use crate::model::{PyAgentState, PyCommand, PyLimits};
+use crate::swarm_config::merge;
 use intervade_sim::{
     AgentKind, AgentSpec, Metrics, Path, Scenario, Shape, SimAgent, SimConfig, Simulation, StepReport, TimedPoint,
 };
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{IntoPyArray, PyArray2, PyArray3};
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use serde_json::Value;
-
-/// Deep merge of JSON objects: `changes` into `base`.
-fn merge(base: &mut Value, changes: Value) {
-    match (base, changes) {
-        (Value::Object(b), Value::Object(c)) => {
-            for (k, v) in c {
-                match b.get_mut(&k) {
-                    Some(slot) if slot.is_object() && v.is_object() => merge(slot, v),
-                    _ => {
-                        b.insert(k, v);
-                    }
-                }
-            }
-        }
-        (b, c) => *b = c,
-    }
-}
 
 /// A `SimConfig` from JSON: the simulator's own schema and checks.
 fn sim_config(mut value: Value) -> PyResult<SimConfig> {
@@ -37,22 +20,13 @@ fn sim_config(mut value: Value) -> PyResult<SimConfig> {
     if let Some(Value::String(m)) = value.get_mut("method") {
         *m = m.replace('_', "-");
     }
-    let config: SimConfig = serde_path_to_error::deserialize(value).map_err(|e| {
-        let path = e.path().to_string();
-        let field = if path == "." { "config".to_string() } else { format!("config.{path}") };
-        let reason = e.into_inner().to_string();
-        if reason.starts_with("invalid type") {
-            PyTypeError::new_err(format!("{field}: {reason}"))
-        } else {
-            invalid(&field, &reason)
-        }
-    })?;
+    let config: SimConfig = crate::swarm_config::from_value(value, "config")?;
     config.validate().map_err(sim_err)?;
     Ok(config)
 }
 
 /// Settings of a simulation run, keyword arguments with the scenario files' names (see
-/// docs/scenarios.md): dt, horizon, margin, method ("seed", "bisect", "paving", "orca",
+/// crates/intervade-sim/docs/scenarios.md): dt, horizon, margin, method ("seed", "bisect", "paving", "orca",
 /// "potential-field", "straight"), strategy, seed, max_rounds, max_neighbours,
 /// goal_tolerance, record_trajectories, and the tables interval={steps, eps, max_boxes,
 /// grid, fallback, time_slices}, potential={range, gain}, noise={position, velocity,
@@ -326,8 +300,6 @@ pub struct PySimAgent {
     goal: Option<(f64, f64, f64)>,
     /// Start position.
     start: (f64, f64, f64),
-    /// Greatest speed it can have (used by the broad phase).
-    speed_bound: f64,
     /// Time (s) at which it first reached its goal, else None.
     reached_at: Option<f64>,
     /// Path length travelled so far (m).
@@ -353,7 +325,6 @@ impl From<&SimAgent> for PySimAgent {
             limits,
             goal,
             start,
-            speed_bound,
             reached_at,
             path_length,
             path_length_at_reach,
@@ -368,7 +339,6 @@ impl From<&SimAgent> for PySimAgent {
             limits: PyLimits(*limits),
             goal: goal.map(tuple3),
             start: tuple3(*start),
-            speed_bound: *speed_bound,
             reached_at: *reached_at,
             path_length: *path_length,
             path_length_at_reach: *path_length_at_reach,
@@ -734,7 +704,7 @@ impl PySimulation {
 }
 
 /// A scenario: settings, agents and a step budget, from a standard name (`Scenario.BUILTIN`)
-/// or a TOML file (fields in docs/scenarios.md), validated on load.
+/// or a TOML file (fields in crates/intervade-sim/docs/scenarios.md), validated on load.
 #[pyclass(name = "Scenario", module = "intervade", frozen)]
 #[derive(Clone)]
 pub struct PyScenario(pub Scenario);

@@ -8,13 +8,13 @@
 //! contact the step before); a guarantee violation is counted per pair-step in contact that
 //! a proved-free command covered (`AgentDecision::covers`).
 
-use intervade_swarm::grid::Grid;
-use intervade_swarm::AgentDecision;
 use crate::geometry::{min_distance_linear, segment_box_distance};
 use crate::metrics::{quantile, Metrics};
 use crate::simulation::{SimAgent, Simulation};
 use crate::spec::{AgentKind, Shape};
 use intervade::Vec3;
+use intervade_swarm::grid::Grid;
+use intervade_swarm::AgentDecision;
 use rayon::prelude::*;
 use std::collections::HashSet;
 

@@ -4,8 +4,8 @@
 
 use crate::error::SimError;
 use intervade::Strategy;
-pub use intervade_swarm::{IntervalParams, MethodKind, OrcaParams, PotentialParams, Preference, UndecidedModel};
 use intervade_swarm::{non_negative, SwarmConfig};
+pub use intervade_swarm::{IntervalParams, MethodKind, OrcaParams, PotentialParams, Preference, UndecidedModel};
 use serde::{Deserialize, Serialize};
 
 /// Bounded sensing errors (docs/design.md §4), drawn per agent and step.

@@ -44,11 +44,13 @@ extern crate alloc;
 mod accounting;
 mod admit;
 mod advance;
+mod compare;
 mod config;
 mod error;
 pub mod geometry;
 mod members;
 mod metrics;
+mod metrics_table;
 mod rng;
 pub mod scenario;
 mod sensing;
@@ -56,12 +58,16 @@ mod simulation;
 mod spec;
 mod step;
 
+pub use compare::{
+    compare, compare_scenario, compare_with, distinct_methods, CompareOptions, CompareRun, DEFAULT_COMPARE_METHODS,
+};
 pub use config::{
     IntervalParams, MethodKind, Noise, OrcaParams, PotentialParams, Preference, SimConfig, UndecidedModel,
 };
 pub use error::{ScenarioError, SimError};
 pub use intervade_swarm::{clamp_velocity, holonomic};
 pub use metrics::{quantile, Metrics, StepSeries};
+pub use metrics_table::{metrics_row, metrics_table, TextTable, METRICS_COLUMNS};
 pub use scenario::Scenario;
 pub use simulation::{SimAgent, Simulation, StepReport};
 pub use spec::{AgentId, AgentKind, AgentSpec, Path, Shape, TimedPoint};

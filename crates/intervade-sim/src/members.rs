@@ -25,7 +25,11 @@ pub(crate) fn join(swarm: &mut Swarm, a: &SimAgent) -> Result<Id, SimError> {
         AgentKind::Random => swarm.add_mover(a.radius, MoverMotion::Random { state: exact, limits: a.limits }),
         AgentKind::Predictable(Path::ConstantVelocity(v)) => swarm.add_mover(
             a.radius,
-            MoverMotion::ConstantVelocity { time: 0.0, position: IBox3::point(a.state.position), velocity: IBox3::point(*v) },
+            MoverMotion::ConstantVelocity {
+                time: 0.0,
+                position: IBox3::point(a.state.position),
+                velocity: IBox3::point(*v),
+            },
         ),
         AgentKind::Predictable(Path::Waypoints(points)) => {
             swarm.add_mover(a.radius, MoverMotion::Waypoints { points: points.clone(), tolerance: PATH_TOLERANCE })
@@ -36,18 +40,31 @@ pub(crate) fn join(swarm: &mut Swarm, a: &SimAgent) -> Result<Id, SimError> {
 }
 
 /// Tells the swarm what is measured of every agent at `step` (time `now`).
-pub(crate) fn measure(swarm: &mut Swarm, c: &SimConfig, agents: &[SimAgent], history: &History, step: usize, now: f64) -> Result<(), SimError> {
+pub(crate) fn measure(
+    swarm: &mut Swarm,
+    c: &SimConfig,
+    agents: &[SimAgent],
+    history: &History,
+    step: usize,
+    now: f64,
+) -> Result<(), SimError> {
     for a in agents {
         let id = a.id as Id;
         match &a.kind {
             AgentKind::Cooperative => swarm.set_state(id, localise(&c.noise, c.seed, step, a, now))?,
             AgentKind::Random => {
                 let r = sense_mover(history, &c.noise, c.seed, step, a.id, &a.limits, c.dt);
-                swarm.set_mover_motion(id, MoverMotion::Random { state: Measured { time: r.time, state: r.state }, limits: a.limits })?;
+                swarm.set_mover_motion(
+                    id,
+                    MoverMotion::Random { state: Measured { time: r.time, state: r.state }, limits: a.limits },
+                )?;
             }
             AgentKind::Predictable(Path::ConstantVelocity(_)) => {
                 let r = sense_mover(history, &c.noise, c.seed, step, a.id, &a.limits, c.dt);
-                swarm.set_mover_motion(id, MoverMotion::ConstantVelocity { time: r.time, position: r.position, velocity: r.velocity })?;
+                swarm.set_mover_motion(
+                    id,
+                    MoverMotion::ConstantVelocity { time: r.time, position: r.position, velocity: r.velocity },
+                )?;
             }
             AgentKind::Predictable(Path::Waypoints(_)) | AgentKind::Static(_) => {}
         }

@@ -1,7 +1,7 @@
 //! Dense antipodal swaps, the hardest case of the cooperative protocol: every robot crosses
 //! the centre at once. With ORCA's proposals and per-pair margins, holonomic robots (horizon
 //! one step) and limited vehicles (braking continuation) all arrive, without a collision and
-//! without a single empty free set: braking stays provable (`docs/cooperative.md`).
+//! without a single empty free set: braking stays provable (`docs/swarm.md`).
 
 use intervade_sim::{Metrics, Scenario};
 

@@ -3,14 +3,13 @@
 
 use crate::args::CompareArgs;
 use crate::cli_error::{CliError, CliResult};
-use crate::metrics_table::metrics_table;
 use crate::plot::draw_series;
 use crate::run::{
     decision_time_figure, decision_time_series, ensure_dir, min_separation_figure, min_separation_series,
     run_with_progress, write_json, write_run_outputs,
 };
 use crate::scenario::{load, parse_method, scenario_error};
-use intervade_sim::{MethodKind, Metrics};
+use intervade_sim::{compare_with, distinct_methods, metrics_table, CompareOptions, MethodKind, Metrics};
 use std::path::Path;
 
 /// Combined files written by `--out`.
@@ -23,13 +22,12 @@ pub const COMPARE_MIN_SEPARATION: &str = "compare_min_separation.png";
 pub const COMPARE_DECISION_TIME: &str = "compare_decision_time.png";
 
 fn methods(names: &[String]) -> CliResult<Vec<MethodKind>> {
-    let mut out = Vec::new();
-    for n in names.iter().filter(|n| !n.trim().is_empty()) {
-        let m = parse_method("--methods", n)?;
-        if !out.contains(&m) {
-            out.push(m);
-        }
-    }
+    let parsed: Vec<MethodKind> = names
+        .iter()
+        .filter(|n| !n.trim().is_empty())
+        .map(|n| parse_method("--methods", n))
+        .collect::<CliResult<_>>()?;
+    let out = distinct_methods(&parsed);
     if out.is_empty() {
         return Err(CliError::usage("--methods", "must name at least one method"));
     }
@@ -40,12 +38,10 @@ fn methods(names: &[String]) -> CliResult<Vec<MethodKind>> {
 pub fn run(a: &CompareArgs) -> CliResult<()> {
     let methods = methods(&a.methods)?;
     let scenario = load(&a.scenario)?;
-    let mut rows: Vec<Metrics> = Vec::new();
     let (mut separation, mut timing) = (Vec::new(), Vec::new());
-    for &m in &methods {
-        let mut s = scenario.clone();
-        s.config.method = m;
-        s.config.record_trajectories = a.out.is_some();
+    let options = CompareOptions { max_steps: None, record_trajectories: a.out.is_some() };
+    // The simulator's comparison; each run here gets a progress bar and, with --out, its files.
+    let rows: Vec<Metrics> = compare_with(&scenario, &methods, options, |m, s| {
         let mut sim = s.simulation().map_err(scenario_error)?;
         let metrics = run_with_progress(&mut sim, s.max_steps, m.name())?;
         if let Some(dir) = &a.out {
@@ -53,8 +49,8 @@ pub fn run(a: &CompareArgs) -> CliResult<()> {
             separation.push(min_separation_series(m.name(), &sim));
             timing.push(decision_time_series(m.name(), &sim));
         }
-        rows.push(metrics);
-    }
+        Ok::<_, CliError>(metrics)
+    })?;
     let table = metrics_table(&rows);
     let header = format!("scenario: {} ({}), seed {}", scenario.name, scenario.file, scenario.config.seed);
     if let Some(dir) = &a.out {

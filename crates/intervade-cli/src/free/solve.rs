@@ -5,6 +5,7 @@ use crate::problem::Problem;
 use intervade::decide::primary_motion;
 use intervade::decide::{Buffers, SecondaryResult};
 use intervade::inclusion::{test_motion_secondary, TimeBisection, MAX_SLICES};
+use intervade::model::contact_distance;
 use intervade::{decide_with, Command, CommandBox, Decision, IBox3, Inclusion, Method, Secondary};
 
 /// The outcome of one decision, with what the output and the figure need.
@@ -50,8 +51,8 @@ pub fn solve(p: &Problem) -> CliResult<Solved> {
     let check = prepared
         .iter()
         .map(|s| {
-            // Same rounding as the core: the reach is never underestimated.
-            let reach = ((p.agent.radius + s.radius).next_up() + p.config.margin).next_up();
+            // The core's contact distance: the reach is never underestimated.
+            let reach = contact_distance(p.agent.radius, s.radius, p.config.margin);
             // The most time slices: a point is at least as decidable as the box that proved it.
             test_motion_secondary(&motion, s, reach, p.config.horizon, TimeBisection { max_slices: MAX_SLICES })
         })

@@ -1,8 +1,8 @@
 //! The human-readable output of `intervade free`.
 
 use super::report::{BoxOut, CommandOut, FreeReport};
-use crate::text_table::TextTable;
 use core::fmt::Write;
+use intervade_sim::TextTable;
 
 /// `[lo, hi]` with 3 decimals.
 fn range(r: [f64; 2], scale: f64) -> String {

@@ -1,4 +1,5 @@
-//! Settings as written to the core's [`Config`].
+//! Settings as written to the core's [`Config`]; unset method parameters take the core's
+//! defaults (`Method::DEFAULT_STEPS`, `DEFAULT_EPS`, `DEFAULT_MAX_BOXES`).
 
 use super::checks::{core_error, non_negative, positive};
 use super::schema::{ConfigInput, MethodKind};
@@ -6,13 +7,6 @@ use crate::cli_error::{CliError, CliResult};
 use intervade::decide::MAX_STEPS_PER_DIM;
 use intervade::inclusion::{TimeBisection, MAX_SLICES};
 use intervade::{Config, Method};
-
-/// Default bisections per dimension of the seed and bisect methods.
-pub const DEFAULT_STEPS: [usize; 3] = [10, 10, 10];
-/// Default relative box width of the paving.
-pub const DEFAULT_EPS: f64 = 0.02;
-/// Default box budget of the paving.
-pub const DEFAULT_MAX_BOXES: usize = 4096;
 
 /// Builds and checks the settings at `config`.
 pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
@@ -33,7 +27,7 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
         MethodKind::Seed | MethodKind::Bisect => {
             only("eps", m.eps.is_some())?;
             only("max_boxes", m.max_boxes.is_some())?;
-            let steps = m.steps.unwrap_or(DEFAULT_STEPS);
+            let steps = m.steps.unwrap_or(Method::DEFAULT_STEPS);
             if steps.iter().any(|&n| n > MAX_STEPS_PER_DIM) {
                 return Err(CliError::field(
                     "config.method.steps",
@@ -48,8 +42,8 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
         }
         MethodKind::Paving => {
             only("steps", m.steps.is_some())?;
-            let eps = positive("config.method.eps", m.eps.unwrap_or(DEFAULT_EPS))?;
-            let max_boxes = m.max_boxes.unwrap_or(DEFAULT_MAX_BOXES);
+            let eps = positive("config.method.eps", m.eps.unwrap_or(Method::DEFAULT_EPS))?;
+            let max_boxes = m.max_boxes.unwrap_or(Method::DEFAULT_MAX_BOXES);
             if max_boxes == 0 {
                 return Err(CliError::field("config.method.max_boxes", "must be at least 1"));
             }

@@ -118,13 +118,13 @@ pub struct ConfigInput {
     pub continuation: Continuation,
     /// Extra distance added to the sum of radii (m). Default 0.
     pub margin: f64,
-    /// Collision-set method. Default bisect with 10 steps per dimension.
+    /// Collision-set method. Default: the core's, bisect with `Method::DEFAULT_STEPS` (8 per dimension).
     pub method: MethodInput,
     /// Choice among proved-free commands. Default `goal_directed`.
     pub strategy: Strategy,
     /// Choice when none is proved free. Default `max_clearance`.
     pub fallback: Fallback,
-    /// Time slices per inclusion test, 1..=64. Default 16.
+    /// Time slices per inclusion test, 1..=`MAX_SLICES` (32). Default: the core's (16).
     pub time_slices: usize,
     /// Candidates per dimension of the grid over U (seed, bisect), 1..=16. Default 5.
     pub grid: usize,
@@ -169,13 +169,14 @@ impl Default for ConfigInput {
 pub struct MethodInput {
     /// Which method.
     pub kind: MethodKind,
-    /// Seed, bisect: bisections per dimension (speed, yaw, pitch), each <= 64. Default [10, 10, 10].
+    /// Seed, bisect: bisections per dimension (speed, yaw, pitch), each <= 64. Default
+    /// `Method::DEFAULT_STEPS` ([8, 8, 8]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub steps: Option<[usize; 3]>,
-    /// Paving: smallest box width relative to U's. Default 0.02.
+    /// Paving: smallest box width relative to U's. Default `Method::DEFAULT_EPS` (0.05).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub eps: Option<f64>,
-    /// Paving: most boxes tested. Default 4096.
+    /// Paving: most boxes tested. Default `Method::DEFAULT_MAX_BOXES` (256).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_boxes: Option<usize>,
 }

@@ -1,7 +1,6 @@
 //! SCENARIO arguments: a standard scenario's name or a TOML file, with command-line
 //! overrides (method, strategy, agents, seed, steps), resolved through `intervade-sim`.
 
-mod agent_count;
 mod overrides;
 
 pub use overrides::{parse_method, parse_strategy};
@@ -37,14 +36,14 @@ fn scenario_text(name_or_path: &str) -> CliResult<(String, String)> {
 
 /// Loads the scenario with the overrides of `args` (the method is set by the caller).
 pub fn load(args: &ScenarioArgs) -> CliResult<Scenario> {
+    if args.agents == Some(0) {
+        return Err(CliError::usage("--agents", "must be at least 1"));
+    }
     let (file, text) = scenario_text(&args.scenario)?;
-    let text = match args.agents {
-        Some(n) => agent_count::with_layout_count(&file, &text, n)?,
-        None => text,
-    };
     let mut scenario = Scenario::parse(&file, &text).map_err(scenario_error)?;
     if let Some(n) = args.agents {
-        agent_count::keep_moving_agents(&mut scenario, n);
+        // The simulator generates a `[layout]` anew with n agents, or keeps the first n.
+        scenario = scenario.with_agents(n).map_err(scenario_error)?;
     }
     if let Some(seed) = args.seed {
         scenario.config.seed = seed;

@@ -2,9 +2,9 @@
 
 use crate::args::SimulateArgs;
 use crate::cli_error::{CliError, CliResult};
-use crate::metrics_table::metrics_table;
 use crate::run::{run_with_progress, write_run_outputs};
 use crate::scenario::{load, parse_method, scenario_error};
+use intervade_sim::metrics_table;
 
 /// Runs the command.
 pub fn run(a: &SimulateArgs) -> CliResult<()> {

@@ -7,7 +7,7 @@ mod vectors;
 pub use vectors::{vectors, Case};
 
 use crate::cli_error::{CliError, CliResult};
-use crate::text_table::TextTable;
+use intervade_sim::TextTable;
 use serde::Serialize;
 
 /// One row of `table1 --json`: the vector's fields with `result` computed by the geometric

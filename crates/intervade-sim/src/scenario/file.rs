@@ -1,5 +1,5 @@
 //! The TOML schema of a scenario file (every table rejects unknown fields; see
-//! `docs/scenarios.md`). Values are checked in `validate.rs`.
+//! `crates/intervade-sim/docs/scenarios.md`). Values are checked in `validate.rs`.
 
 use crate::config::SimConfig;
 use serde::Deserialize;

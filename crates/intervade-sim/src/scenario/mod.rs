@@ -1,4 +1,4 @@
-//! Scenarios: TOML files (`scenarios/*.toml`, fields in `docs/scenarios.md`), validated on
+//! Scenarios: TOML files (`scenarios/*.toml`, fields in `crates/intervade-sim/docs/scenarios.md`), validated on
 //! load, either an explicit list of agents or a generator; the standard ones are embedded.
 
 mod builtin;

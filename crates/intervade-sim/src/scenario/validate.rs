@@ -6,9 +6,9 @@ use super::layout::{apply_mix, generate, Problem};
 use super::Scenario;
 use crate::config::SimConfig;
 use crate::error::ScenarioError;
-use intervade_swarm::holonomic;
 use crate::spec::{AgentSpec, TimedPoint};
 use intervade::{Limits, Vec3};
+use intervade_swarm::holonomic;
 
 fn v3(a: [f64; 3]) -> Vec3 {
     Vec3::new(a[0], a[1], a[2])

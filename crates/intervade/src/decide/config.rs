@@ -29,6 +29,31 @@ pub enum Method {
     },
 }
 
+impl Method {
+    /// Default bisections per dimension of seed and bisect: 8, the setting of every
+    /// published simulation result (the simulator's default too).
+    pub const DEFAULT_STEPS: [usize; DIMS] = [8, 8, 8];
+    /// Default smallest paving box width, relative to `U`'s.
+    pub const DEFAULT_EPS: Real = 0.05;
+    /// Default most boxes a paving tests.
+    pub const DEFAULT_MAX_BOXES: usize = 256;
+
+    /// Seed with [`Method::DEFAULT_STEPS`].
+    pub const fn seed() -> Self {
+        Method::Seed { steps: Self::DEFAULT_STEPS }
+    }
+
+    /// Bisect with [`Method::DEFAULT_STEPS`] (the default method).
+    pub const fn bisect() -> Self {
+        Method::Bisect { steps: Self::DEFAULT_STEPS }
+    }
+
+    /// Paving with [`Method::DEFAULT_EPS`] and [`Method::DEFAULT_MAX_BOXES`].
+    pub const fn paving() -> Self {
+        Method::Paving { eps: Self::DEFAULT_EPS, max_boxes: Self::DEFAULT_MAX_BOXES }
+    }
+}
+
 /// Which proved-free command to pick (docs/design.md §5, the report's objective 2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -108,7 +133,7 @@ impl Default for Config {
             horizon: 0.125,
             continuation: Continuation::Hold,
             margin: 0.0,
-            method: Method::Bisect { steps: [10, 10, 10] },
+            method: Method::bisect(),
             strategy: Strategy::GoalDirected,
             fallback: Fallback::MaxClearance,
             time: TimeBisection::default(),

@@ -57,8 +57,7 @@ impl<'a, 's> Problem<'a, 's> {
     }
 
     fn reach(&self, s: &Prepared) -> Real {
-        // Sum of radii plus margin, rounded up so the reach is never underestimated.
-        ((self.radius + s.radius).next_up() + self.margin).next_up()
+        crate::model::contact_distance(self.radius, s.radius, self.margin)
     }
 
     fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {

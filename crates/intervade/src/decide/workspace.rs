@@ -32,7 +32,7 @@ impl<'s, const N: usize, const B: usize> Workspace<'s, N, B> {
         Self { prepared: [None; N], results: [SecondaryResult::default(); N], free: [empty; B], stack: [empty; B] }
     }
 
-    /// The buffers as slices, for [`super::decide`].
+    /// The buffers as slices, for [`super::decide()`].
     pub fn buffers(&mut self) -> Buffers<'_, 's> {
         Buffers {
             prepared: &mut self.prepared,

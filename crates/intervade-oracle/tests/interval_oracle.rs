@@ -6,8 +6,9 @@
 //! contains the exact range, this proves containment for every sampled case. The cases come
 //! from a fixed seed, so a run is reproducible. Semantics and how to run: `docs/intervals.md`.
 //!
-//! Run: `cargo test -p intervade --test interval_oracle` (x86-64; needs the `-C
-//! target-cpu=haswell` of `.cargo/config.toml` and Debian's `libgmp-dev libmpfr-dev`).
+//! Run: `cargo test --release --test interval_oracle` in `crates/intervade-oracle` (x86-64;
+//! inari needs AVX + FMA: that package alone is built with `-C target-cpu=haswell`, see its
+//! Cargo.toml; and Debian's `libgmp-dev libmpfr-dev`).
 
 use core::f64::consts::{FRAC_PI_2, PI, TAU};
 

@@ -1,5 +1,5 @@
 //! Oracle test of the `f32` core's interval arithmetic against `inari` (the `f32` twin of
-//! `crates/intervade/tests/interval_oracle.rs`; semantics and the argument:
+//! `tests/interval_oracle.rs`; semantics and the argument:
 //! `docs/intervals.md`, section "f32").
 //!
 //! The operands are `f32` intervals; inari computes in `f64` on the same numbers (every `f32`
@@ -13,8 +13,9 @@
 //! range by a few `f64` rounding steps: `ours ⊇ inari` still proves containment, and could
 //! only raise a false alarm within 2^-29 of an `f32` ulp.
 //!
-//! Run: `cargo test -p intervade-f32 --test interval_oracle` (x86-64; needs the `-C
-//! target-cpu=haswell` of `.cargo/config.toml` and Debian's `libgmp-dev libmpfr-dev`).
+//! Run: `cargo test --release --test interval_oracle_f32` in `crates/intervade-oracle`
+//! (x86-64; inari needs AVX + FMA: that package alone is built with `-C target-cpu=haswell`,
+//! see its Cargo.toml; and Debian's `libgmp-dev libmpfr-dev`).
 
 use core::f32::consts::{FRAC_PI_2, PI, TAU};
 
