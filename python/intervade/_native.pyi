@@ -41,6 +41,9 @@ class IntervadeError(ValueError):
     reason: str
     file: Optional[str]
 
+class IntervadeWarning(UserWarning):
+    """Something suspect but not invalid, e.g. agents of a scenario that start in contact: a UserWarning issued on load (`Scenario.warnings` lists them too)."""
+
 class Interval:
     """A closed interval [lo, hi] of finite floats, lo <= hi. `Interval(x)` is the point [x, x].
 
@@ -907,12 +910,18 @@ class Scenario:
     """
 
     BUILTIN: ClassVar[Tuple[str, ...]]
+    MAX_AGENTS: ClassVar[int]
+    MAX_STEPS: ClassVar[int]
     @staticmethod
     def load(name_or_path: Union[str, "PathLike[str]"]) -> "Scenario":
-        """A standard scenario by name, else a TOML file at that path."""
+        """A standard scenario by name, else a TOML file at that path. Its `warnings` are
+        issued as `IntervadeWarning`s.
+        """
     @staticmethod
     def parse(text: str, file: str = "<string>") -> "Scenario":
-        """Parses and validates TOML text; `file` names it in errors."""
+        """Parses and validates TOML text; `file` names it in errors. Its `warnings` are issued
+        as `IntervadeWarning`s.
+        """
     @staticmethod
     def builtin_text(name: str) -> Optional[str]:
         """The embedded TOML text of a standard scenario, else None."""
@@ -934,6 +943,11 @@ class Scenario:
     @property
     def max_steps(self) -> int:
         """Step budget of a run."""
+    @property
+    def warnings(self) -> Tuple[str, ...]:
+        """What the load found suspect but not invalid ("file: field: reason" each): agents
+        that start in contact with each other or with an obstacle.
+        """
     def replace(
         self,
         *,

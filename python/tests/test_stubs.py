@@ -189,6 +189,10 @@ def test_class_members_match(cname: str) -> None:
     cls = getattr(_native, cname)
     node = stub_classes()[cname]
     stub = stub_member_kinds(node)
+    if issubclass(cls, Warning):
+        # IntervadeWarning: a plain UserWarning, its message says it all.
+        assert set(stub) == set()
+        return
     if issubclass(cls, BaseException):
         assert set(stub) == {"field", "reason", "file"}
         return

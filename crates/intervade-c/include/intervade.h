@@ -15,13 +15,20 @@
  *   "secondaries[2].sensed.speed") and the reason, as NUL-terminated text. (The handle
  *   constructors return the handle, NULL on failure, and the status through `status`; the
  *   handle destructors return nothing.)
- * - A non-NULL pointer must point to a live, initialised object (array) of its type that
- *   nobody writes during the call. NULL where a value is required is reported as
- *   INTERVADE_STATUS_NULL_POINTER, never dereferenced.
+ * - A non-NULL pointer must point to a live object (array) of its type that nobody writes
+ *   during the call (a cost callback included). NULL where a value is required is reported
+ *   as INTERVADE_STATUS_NULL_POINTER, never dereferenced. Any bytes in an input struct are
+ *   safe: every field is a double, an integer or a pointer (no bool, no enum: codes and
+ *   flags are integers checked on entry, an unknown one is INTERVADE_STATUS_INVALID_ARGUMENT
+ *   naming the field); a pointer member must be valid or NULL. Outputs are only written.
+ * - Every count, budget and size has an upper bound (INTERVADE_MAX_SECONDARIES,
+ *   INTERVADE_MAX_BOXES, INTERVADE_MAX_WAYPOINTS, INTERVADE_MAX_ROUNDS, ...): beyond it is
+ *   INTERVADE_STATUS_INVALID_ARGUMENT naming the field, the bound and the value.
  * - No panic or unwinding crosses the boundary: an internal bug is INTERVADE_STATUS_PANIC.
  * - Thread-safe: no global state (but intervade_swarm_decide runs on rayon's global thread
- *   pool). A workspace serves one call at a time; so does a swarm or robot handle (a second,
- *   concurrent call on one fails with INTERVADE_STATUS_INVALID_ARGUMENT naming the handle).
+ *   pool). A workspace serves one call at a time, and so does a swarm or robot handle,
+ *   enforced: a second call on one while a call runs (from another thread, or re-entrant
+ *   from a cost callback) fails with INTERVADE_STATUS_BUSY naming it, and changes nothing.
  */
 
 #ifndef INTERVADE_H
@@ -42,6 +49,31 @@
  * Capacity of `intervade_error.reason`, NUL included (longer reasons are cut).
  */
 #define INTERVADE_ERROR_REASON_LEN 160
+
+/**
+ * Most secondaries of a workspace (`max_secondaries` of `intervade_workspace_init` and
+ * `intervade_workspace_size`), and most elements of the swarm part's arrays (`messages_len`,
+ * `movers_len`, `obstacles_len`, `capacity`) and neighbour counts (`config.max_neighbours`,
+ * `config.orca.max_neighbours`).
+ */
+#define INTERVADE_MAX_SECONDARIES 65536
+
+/**
+ * Most paving boxes: a workspace's `max_boxes`, `intervade_config.paving_max_boxes` and the
+ * swarm's `config.interval.max_boxes` (the swarm allocates that many boxes per decision).
+ */
+#define INTERVADE_MAX_BOXES (1 << 20)
+
+/**
+ * Most waypoints of one mover (`intervade_waypoints.len`, the `len` of
+ * `intervade_swarm_add_waypoints_mover`).
+ */
+#define INTERVADE_MAX_WAYPOINTS (1 << 20)
+
+/**
+ * Most priority rounds of one swarm decision (`intervade_swarm_config.max_rounds`).
+ */
+#define INTERVADE_MAX_ROUNDS (1 << 20)
 
 /**
  * Alignment (bytes) the workspace memory must have.
@@ -104,6 +136,12 @@ enum intervade_status
    * A panic inside the library (a bug): caught at the boundary, nothing was unwound into C.
    */
   INTERVADE_STATUS_PANIC = 7,
+  /**
+   * The workspace or handle is in use by another call (a re-entrant call from a cost
+   * callback, or another thread): one call at a time each. Nothing was done; retry once
+   * the other call has returned, or give each thread its own.
+   */
+  INTERVADE_STATUS_BUSY = 8,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -512,7 +550,9 @@ typedef struct intervade_swarm intervade_swarm;
 
 /**
  * Opaque handle to an initialised workspace (it is the caller's memory).
- * One decision at a time per workspace: do not share one between threads without a lock.
+ * One call at a time per workspace, enforced: a call on a workspace in use by another call
+ * (a re-entrant call from a cost callback, or another thread) fails with
+ * `INTERVADE_STATUS_BUSY` naming `workspace`, and changes nothing.
  */
 typedef struct intervade_workspace intervade_workspace;
 
@@ -727,12 +767,15 @@ typedef struct intervade_config {
    */
   uint32_t continuation;
   /**
-   * Bisect: test a candidate that lies inside collision boxes on its own against those
-   * secondaries (the boxes are hulls, so it may still be free; default true). Costs at most
-   * one test per candidate and secondary; false: the free set is the admissible box minus
-   * the boxes, and the work bound is that of `docs/embedded.md` without the refinement term.
+   * 1 (default) or 0, nothing else. Bisect: test a candidate that lies inside collision
+   * boxes on its own against those secondaries (the boxes are hulls, so it may still be
+   * free); 0: the free set is the admissible box minus the boxes. Paving: test the
+   * preferred, current and braking commands on their own when no free box holds them.
+   * Costs at most one test per candidate and secondary; with 0 the work bound is that of
+   * `docs/embedded.md` without the refinement term. (An integer, not a `bool`: any other
+   * value is `INTERVADE_STATUS_INVALID_ARGUMENT` on `config.refine`.)
    */
-  bool refine;
+  uint32_t refine;
 } intervade_config;
 
 /**
@@ -816,7 +859,7 @@ typedef struct intervade_waypoints {
    */
   const struct intervade_waypoint *points;
   /**
-   * Number of waypoints, at least 1.
+   * Number of waypoints, `1..=INTERVADE_MAX_WAYPOINTS`.
    */
   size_t len;
   /**
@@ -1017,7 +1060,9 @@ typedef struct intervade_decision {
  * A user-defined strategy: the cost of a candidate command (lower is better), given the
  * `user_data` passed to `intervade_decide_with_cost`. Called only for proved-free
  * candidates, on the calling thread, during the call. It must return (no longjmp, no
- * C++ exception through it).
+ * C++ exception through it) and must not write the inputs of the call in progress
+ * (waypoint arrays are read in place). It may call the library, on other workspaces: a call
+ * on the workspace of the call in progress fails with `INTERVADE_STATUS_BUSY`.
  */
 typedef double (*intervade_cost_fn)(const struct intervade_command *command,
                                     void *user_data);
@@ -1076,7 +1121,7 @@ typedef struct intervade_swarm_interval_params {
    */
   double eps;
   /**
-   * Paving: most boxes tested.
+   * Paving: most boxes tested, `1..=INTERVADE_MAX_BOXES`.
    */
   size_t max_boxes;
   /**
@@ -1138,7 +1183,7 @@ typedef struct intervade_swarm_orca_params {
    */
   double time_horizon;
   /**
-   * Nearest neighbours taken into account, `>= 1`.
+   * Nearest neighbours taken into account, `1..=INTERVADE_MAX_SECONDARIES`.
    */
   size_t max_neighbours;
   /**
@@ -1189,7 +1234,7 @@ typedef struct intervade_swarm_config {
    */
   uint64_t seed;
   /**
-   * Cap on the priority rounds per decision, `>= 1`.
+   * Cap on the priority rounds per decision, `1..=INTERVADE_MAX_ROUNDS`.
    */
   size_t max_rounds;
   /**
@@ -1197,7 +1242,8 @@ typedef struct intervade_swarm_config {
    */
   int32_t undecided;
   /**
-   * Most movers given to one decision (the nearest are kept), `>= 1`.
+   * Most movers given to one decision (the nearest are kept),
+   * `1..=INTERVADE_MAX_SECONDARIES`.
    */
   size_t max_neighbours;
   /**
@@ -1376,7 +1422,7 @@ typedef struct intervade_obstacle {
 /**
  * Every status, by code.
  */
-#define intervade_status_ALL { INTERVADE_STATUS_OK, INTERVADE_STATUS_NULL_POINTER, INTERVADE_STATUS_MISALIGNED, INTERVADE_STATUS_INVALID_ARGUMENT, INTERVADE_STATUS_CAPACITY, INTERVADE_STATUS_BAD_WORKSPACE, INTERVADE_STATUS_OUT_OF_RANGE, INTERVADE_STATUS_PANIC, }
+#define intervade_status_ALL { INTERVADE_STATUS_OK, INTERVADE_STATUS_NULL_POINTER, INTERVADE_STATUS_MISALIGNED, INTERVADE_STATUS_INVALID_ARGUMENT, INTERVADE_STATUS_CAPACITY, INTERVADE_STATUS_BAD_WORKSPACE, INTERVADE_STATUS_OUT_OF_RANGE, INTERVADE_STATUS_PANIC, INTERVADE_STATUS_BUSY, }
 
 #ifdef __cplusplus
 extern "C" {
@@ -1427,7 +1473,9 @@ intervade_status intervade_config_default(struct intervade_config *out,
  * `intervade_command_toward`). `workspace` must hold `secondaries_len` secondaries (and,
  * for the paving method, at least one box); afterwards it holds the per-secondary results
  * (`intervade_workspace_result`) and the paving's free boxes (`intervade_workspace_free_box`).
- * Waypoint arrays are read during the call only. Nothing is allocated.
+ * The workspace is held for the whole call: another call on it meanwhile (from a cost
+ * callback or another thread) fails with `INTERVADE_STATUS_BUSY`. Waypoint arrays are read
+ * during the call only. Nothing is allocated.
  */
 intervade_status intervade_decide(const struct intervade_agent *agent,
                                   const struct intervade_command *preferred,
@@ -1498,9 +1546,10 @@ const char *intervade_version(void);
 
 /**
  * Bytes of workspace for up to `max_secondaries` secondaries and `max_boxes` paving boxes:
- * `INTERVADE_WORKSPACE_HEADER_BYTES + max_secondaries * INTERVADE_WORKSPACE_BYTES_PER_SECONDARY
- * + max_boxes * INTERVADE_WORKSPACE_BYTES_PER_BOX` (the macro `INTERVADE_WORKSPACE_SIZE`).
- * 0 if that overflows `size_t`. `max_boxes` may be 0 unless the paving method is used.
+ * `INTERVADE_WORKSPACE_HEADER_BYTES + max_secondaries * INTERVADE_WORKSPACE_BYTES_PER_SECONDARY +
+ * max_boxes * INTERVADE_WORKSPACE_BYTES_PER_BOX` (the macro `INTERVADE_WORKSPACE_SIZE`); 0 if
+ * `max_secondaries > INTERVADE_MAX_SECONDARIES` or `max_boxes > INTERVADE_MAX_BOXES` (which
+ * `intervade_workspace_init` refuses). `max_boxes` may be 0 unless the paving method is used.
  */
 size_t intervade_workspace_size(size_t max_secondaries,
                                 size_t max_boxes);
@@ -1509,7 +1558,11 @@ size_t intervade_workspace_size(size_t max_secondaries,
  * Sets up `size` bytes at `memory` (aligned to `INTERVADE_WORKSPACE_ALIGN`, at least
  * `intervade_workspace_size(max_secondaries, max_boxes)`) as a workspace, and writes its
  * handle (the same address) into `*out`. The memory must stay valid, and untouched by the
- * caller, for as long as the handle is used.
+ * caller, for as long as the handle is used; freeing it is the caller's, after the last
+ * call. `max_secondaries <= INTERVADE_MAX_SECONDARIES`, `max_boxes <= INTERVADE_MAX_BOXES`.
+ * Memory that already is a workspace in use by a call is refused with
+ * `INTERVADE_STATUS_BUSY` (set up again only once that call has returned). Setting up the
+ * same fresh memory from two threads at once is not supported.
  */
 intervade_status intervade_workspace_init(void *memory,
                                           size_t size,
@@ -1609,7 +1662,8 @@ intervade_status intervade_swarm_add_constant_velocity_mover(struct intervade_sw
 /**
  * Adds a non-cooperative mover along straight segments between `len` timed waypoints
  * (`t` on the swarm's clock, strictly increasing; still before the first and after the
- * last), followed within `tolerance` (m); its id in `*id_out`. The array is copied.
+ * last), followed within `tolerance` (m); its id in `*id_out`. The array is copied;
+ * `len <= INTERVADE_MAX_WAYPOINTS`.
  */
 intervade_status intervade_swarm_add_waypoints_mover(struct intervade_swarm *swarm,
                                                      double radius,
@@ -1771,7 +1825,8 @@ intervade_status intervade_robot_announce(const struct intervade_robot *robot,
  * The ids of the cooperative neighbours of higher priority the robot waits for before
  * deciding at `now`: within its interaction range, with a message of `now` and no command.
  * Up to `capacity` ids go to `ids_out` (NULL if `capacity` is 0); their total number to
- * `*count_out`, also when it exceeds `capacity` (then `INTERVADE_STATUS_CAPACITY`).
+ * `*count_out`, also when it exceeds `capacity` (then `INTERVADE_STATUS_CAPACITY`). Each
+ * array length and `capacity` is at most `INTERVADE_MAX_SECONDARIES`.
  */
 intervade_status intervade_robot_waiting_for(const struct intervade_robot *robot,
                                              const struct intervade_measured *own,

@@ -1,9 +1,14 @@
 //! Settings of a decision (the core's `Config`) as a flat C struct.
 
 use crate::error::{intervade_error, Failure};
+use crate::limits::INTERVADE_MAX_BOXES;
 use crate::status::intervade_status;
-use intervade_core::inclusion::TimeBisection;
+use intervade_core::decide::MAX_STEPS_PER_DIM;
+use intervade_core::inclusion::{TimeBisection, MAX_SLICES};
 use intervade_core::{Config, Continuation, Fallback, Method, Strategy};
+
+/// Most grid candidates per dimension (`intervade_config.grid`), as the core checks.
+const MAX_GRID: usize = 16;
 
 /// How the collision sets are computed (docs/design.md §5).
 #[repr(u32)]
@@ -83,16 +88,71 @@ pub struct intervade_config {
     pub grid: usize,
     /// An `intervade_continuation` value: what the primary does over `[dt, horizon]`.
     pub continuation: u32,
-    /// Bisect: test a candidate that lies inside collision boxes on its own against those
-    /// secondaries (the boxes are hulls, so it may still be free; default true). Costs at most
-    /// one test per candidate and secondary; false: the free set is the admissible box minus
-    /// the boxes, and the work bound is that of `docs/embedded.md` without the refinement term.
-    pub refine: bool,
+    /// 1 (default) or 0, nothing else. Bisect: test a candidate that lies inside collision
+    /// boxes on its own against those secondaries (the boxes are hulls, so it may still be
+    /// free); 0: the free set is the admissible box minus the boxes. Paving: test the
+    /// preferred, current and braking commands on their own when no free box holds them.
+    /// Costs at most one test per candidate and secondary; with 0 the work bound is that of
+    /// `docs/embedded.md` without the refinement term. (An integer, not a `bool`: any other
+    /// value is `INTERVADE_STATUS_INVALID_ARGUMENT` on `config.refine`.)
+    pub refine: u32,
+}
+
+/// The C name of a field the core names after its own `Config` (`config.method.eps` is
+/// `config.paving_eps` here).
+fn c_field(core: &'static str) -> &'static str {
+    match core {
+        "config.method.steps" => "config.steps",
+        "config.method.eps" => "config.paving_eps",
+        "config.method.max_boxes" => "config.paving_max_boxes",
+        "config.time.max_slices" => "config.max_slices",
+        other => other,
+    }
 }
 
 impl intervade_config {
-    /// The core's config (validated by the core's `decide`).
+    /// The core's config, every field checked (errors name the C field: `config.refine`,
+    /// `config.steps[1]`, `config.paving_max_boxes`, ...; counts with their bound and value).
     pub(crate) fn to_core(self) -> Result<Config, Failure> {
+        let refine = match self.refine {
+            0 => false,
+            1 => true,
+            _ => {
+                return Err(Failure::invalid("config.refine", "must be 0 or 1, not {value}")
+                    .with_numbers(1, self.refine as usize))
+            }
+        };
+        if matches!(self.method, 0 | 1) {
+            for (d, &n) in self.steps.iter().enumerate() {
+                if n > MAX_STEPS_PER_DIM {
+                    return Err(Failure {
+                        prefix: "config.steps",
+                        index: Some(d),
+                        ..Failure::invalid("", "must be at most {bound} per dimension, not {value}")
+                            .with_numbers(MAX_STEPS_PER_DIM, n)
+                    });
+                }
+            }
+        }
+        if self.method == 2 {
+            if self.paving_max_boxes == 0 {
+                return Err(Failure::invalid("config.paving_max_boxes", "must be at least 1"));
+            }
+            Failure::at_most(
+                "config.paving_max_boxes",
+                self.paving_max_boxes,
+                INTERVADE_MAX_BOXES,
+                "must be at most {bound} (INTERVADE_MAX_BOXES), not {value}",
+            )?;
+        }
+        if !(1..=MAX_SLICES).contains(&self.max_slices) {
+            return Err(Failure::invalid("config.max_slices", "must be within 1..={bound}, not {value}")
+                .with_numbers(MAX_SLICES, self.max_slices));
+        }
+        if !(1..=MAX_GRID).contains(&self.grid) {
+            return Err(Failure::invalid("config.grid", "must be within 1..={bound}, not {value}")
+                .with_numbers(MAX_GRID, self.grid));
+        }
         let method = match self.method {
             0 => Method::Seed { steps: self.steps },
             1 => Method::Bisect { steps: self.steps },
@@ -126,10 +186,10 @@ impl intervade_config {
             fallback,
             time: TimeBisection { max_slices: self.max_slices },
             grid: self.grid,
-            refine: self.refine,
+            refine,
         };
-        // The core's field names already start with `config.`.
-        config.validate().map_err(|e| Failure::core("", e))?;
+        // The core's field names already start with `config.`; renamed to the C fields.
+        config.validate().map_err(|e| Failure { field: c_field(e.field), ..Failure::core("", e) })?;
         Ok(config)
     }
 
@@ -166,7 +226,7 @@ impl intervade_config {
             max_slices: c.time.max_slices,
             grid: c.grid,
             continuation: continuation_code(c.continuation) as u32,
-            refine: c.refine,
+            refine: u32::from(c.refine),
         }
     }
 }
@@ -207,7 +267,7 @@ mod tests {
     fn continuation_and_refine_map_both_ways() {
         let c = intervade_config::from_core(&Config::default());
         assert_eq!(c.continuation, intervade_continuation::INTERVADE_CONTINUATION_HOLD as u32);
-        assert!(c.refine);
+        assert_eq!(c.refine, 1);
         for continuation in [Continuation::Hold, Continuation::Brake] {
             for refine in [false, true] {
                 let core = Config { continuation, refine, horizon: 0.5, ..Config::default() };
@@ -216,6 +276,41 @@ mod tests {
         }
         let brake = intervade_config { continuation: 1, ..c };
         assert_eq!(brake.to_core().map(|k| k.continuation), Ok(Continuation::Brake));
+    }
+
+    #[test]
+    fn counts_name_the_c_field_their_bound_and_value() {
+        let d = intervade_config::from_core(&Config::default());
+        let cases = [
+            (intervade_config { steps: [8, 65, 8], ..d }, "config.steps[1]"),
+            (intervade_config { grid: 17, ..d }, "config.grid"),
+            (intervade_config { max_slices: 0, ..d }, "config.max_slices"),
+            (intervade_config { method: 2, paving_max_boxes: INTERVADE_MAX_BOXES + 1, ..d }, "config.paving_max_boxes"),
+            (intervade_config { method: 2, paving_max_boxes: 0, ..d }, "config.paving_max_boxes"),
+            (intervade_config { method: 2, paving_eps: -1.0, ..d }, "config.paving_eps"),
+            (intervade_config { refine: 2, ..d }, "config.refine"),
+        ];
+        for (c, field) in cases {
+            let e = c.to_core().unwrap_err();
+            assert_eq!(e.status, intervade_status::INTERVADE_STATUS_INVALID_ARGUMENT);
+            // Zeroed: `write_to` writes the strings up to their NUL only.
+            let mut out = core::mem::MaybeUninit::<intervade_error>::zeroed();
+            // SAFETY: a writable, initialised error struct.
+            let out = unsafe {
+                e.write_to(out.as_mut_ptr());
+                out.assume_init()
+            };
+            // SAFETY: NUL-terminated by `write_to`.
+            let text = |b: &[core::ffi::c_char]| {
+                unsafe { core::ffi::CStr::from_ptr(b.as_ptr()) }.to_str().unwrap().to_string()
+            };
+            assert_eq!(text(&out.field), field);
+            println!("{field}: {}", text(&out.reason));
+        }
+        // The paving fields are not read by seed and bisect (a memset struct with method
+        // bisect decides), nor the steps by paving.
+        assert!(intervade_config { paving_max_boxes: 0, paving_eps: 0.0, ..d }.to_core().is_ok());
+        assert!(intervade_config { method: 2, steps: [1000; 3], ..d }.to_core().is_ok());
     }
 
     #[test]

@@ -13,7 +13,9 @@ use intervade_core::{Agent, Command, Method};
 /// A user-defined strategy: the cost of a candidate command (lower is better), given the
 /// `user_data` passed to `intervade_decide_with_cost`. Called only for proved-free
 /// candidates, on the calling thread, during the call. It must return (no longjmp, no
-/// C++ exception through it).
+/// C++ exception through it) and must not write the inputs of the call in progress
+/// (waypoint arrays are read in place). It may call the library, on other workspaces: a call
+/// on the workspace of the call in progress fails with `INTERVADE_STATUS_BUSY`.
 pub type intervade_cost_fn =
     Option<unsafe extern "C" fn(command: *const intervade_command, user_data: *mut c_void) -> f64>;
 
@@ -24,7 +26,9 @@ pub type intervade_cost_fn =
 /// `intervade_command_toward`). `workspace` must hold `secondaries_len` secondaries (and,
 /// for the paving method, at least one box); afterwards it holds the per-secondary results
 /// (`intervade_workspace_result`) and the paving's free boxes (`intervade_workspace_free_box`).
-/// Waypoint arrays are read during the call only. Nothing is allocated.
+/// The workspace is held for the whole call: another call on it meanwhile (from a cost
+/// callback or another thread) fails with `INTERVADE_STATUS_BUSY`. Waypoint arrays are read
+/// during the call only. Nothing is allocated.
 #[no_mangle]
 pub extern "C" fn intervade_decide(
     agent: *const intervade_agent,
@@ -85,14 +89,22 @@ fn run(
 ) -> Result<(), Failure> {
     let agent: Agent = crate::ptr::read(agent, "agent")?.into();
     let preferred: Command = crate::ptr::read(preferred, "preferred")?.into();
-    let descriptions = crate::ptr::slice(secondaries, secondaries_len, "secondaries")?;
     let config = crate::ptr::read(config, "config")?.to_core()?;
     crate::ptr::check_out(decision, "decision")?;
+    // Taken for the whole call (released when `ws` drops): a re-entrant call from `cost`
+    // or another thread's call on this workspace is refused with INTERVADE_STATUS_BUSY.
     let mut ws = Workspace::open(workspace, "workspace")?;
     ws.set_last(0, 0);
+    // Before the array is touched: its length is within the workspace's capacity (itself
+    // at most INTERVADE_MAX_SECONDARIES).
     if secondaries_len > ws.max_secondaries() {
-        return Err(Failure::capacity("secondaries_len", "more secondaries than the workspace's max_secondaries"));
+        return Err(Failure::capacity(
+            "secondaries_len",
+            "is {value}, more secondaries than the workspace's max_secondaries ({bound})",
+        )
+        .with_numbers(ws.max_secondaries(), secondaries_len));
     }
+    let descriptions = crate::ptr::slice(secondaries, secondaries_len, "secondaries")?;
     if matches!(config.method, Method::Paving { .. }) && ws.max_boxes() == 0 {
         return Err(Failure::capacity("workspace", "the paving method needs a workspace with max_boxes >= 1"));
     }
@@ -100,6 +112,6 @@ fn run(
     let (secondaries, buffers) = ws.split(descriptions)?;
     let d = intervade_core::decide_with(&agent, &preferred, secondaries, &config, buffers, cost)
         .map_err(|e| Failure::core("", e))?;
-    ws.set_last(secondaries_len, d.free_boxes);
+    ws.finish(secondaries_len, d.free_boxes);
     crate::ptr::write(decision, "decision", (&d).into())
 }

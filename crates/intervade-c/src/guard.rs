@@ -21,15 +21,18 @@ pub(crate) fn guard(error: *mut intervade_error, body: impl FnOnce() -> Result<(
         Err(f) => f.status,
     };
     if !error.is_null() && error.is_aligned() {
-        // SAFETY: non-NULL and aligned (checked), writable by the API contract. Every field
-        // is plain data, so any previous contents are valid to overwrite in place.
-        let error = unsafe { &mut *error };
-        let written = catch_unwind(AssertUnwindSafe(|| match &outcome {
-            Ok(()) => write_ok(error),
-            Err(f) => f.write_to(error),
+        // SAFETY: non-NULL and aligned (checked), writable by the API contract. Its old
+        // contents (maybe uninitialised, maybe not a valid `intervade_status`) are never
+        // read nor referenced: only written, through raw pointers.
+        let written = catch_unwind(AssertUnwindSafe(|| unsafe {
+            match &outcome {
+                Ok(()) => write_ok(error),
+                Err(f) => f.write_to(error),
+            }
         }));
         if written.is_err() {
-            error.status = intervade_status::INTERVADE_STATUS_PANIC;
+            // SAFETY: as above.
+            unsafe { core::ptr::addr_of_mut!((*error).status).write(intervade_status::INTERVADE_STATUS_PANIC) };
         }
     }
     status

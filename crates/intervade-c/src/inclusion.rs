@@ -56,8 +56,13 @@ pub extern "C" fn intervade_test_sector_sector(
     error: *mut intervade_error,
 ) -> intervade_status {
     crate::guard::guard(error, || {
-        let p = crate::ptr::read(primary, "primary")?.to_core().map_err(|e| Failure::core("primary", e))?;
-        let s = crate::ptr::read(secondary, "secondary")?.to_core().map_err(|e| Failure::core("secondary", e))?;
+        // The core names the fields `sector.range`, ...: here `primary.range`, ...
+        let p = crate::ptr::read(primary, "primary")?
+            .to_core()
+            .map_err(|e| Failure::core("primary", e).without("sector."))?;
+        let s = crate::ptr::read(secondary, "secondary")?
+            .to_core()
+            .map_err(|e| Failure::core("secondary", e).without("sector."))?;
         crate::ptr::check_out(out, "out")?;
         let r = test_sector_sector(&p, &s).map_err(|e| Failure::core("", e))?;
         crate::ptr::write(out, "out", inclusion_code(r))
@@ -83,8 +88,9 @@ pub extern "C" fn intervade_test_box_secondary(
         let agent: Agent = crate::ptr::read(agent, "agent")?.into();
         agent.validate().map_err(Failure::agent)?;
         let b = crate::ptr::read(commands, "commands")?;
-        let b =
-            CommandBox::new(b.speed.into(), b.yaw.into(), b.pitch.into()).map_err(|e| Failure::core("commands", e))?;
+        // The core names the fields `command_box.speed`, ...: here `commands.speed`, ...
+        let b = CommandBox::new(b.speed.into(), b.yaw.into(), b.pitch.into())
+            .map_err(|e| Failure::core("commands", e).without("command_box."))?;
         let description = crate::ptr::read(secondary, "secondary")?;
         let s = description.as_core(0).map_err(|f| Failure { prefix: "secondary", index: None, ..f })?;
         let config = crate::ptr::read(config, "config")?.to_core()?;

@@ -28,6 +28,7 @@ mod decision;
 mod error;
 mod guard;
 mod inclusion;
+mod limits;
 mod model;
 mod ptr;
 mod secondary;
@@ -45,6 +46,7 @@ pub use error::{intervade_error, INTERVADE_ERROR_FIELD_LEN, INTERVADE_ERROR_REAS
 pub use inclusion::{
     intervade_inclusion, intervade_inclusion_name, intervade_test_box_secondary, intervade_test_sector_sector,
 };
+pub use limits::{INTERVADE_MAX_BOXES, INTERVADE_MAX_ROUNDS, INTERVADE_MAX_SECONDARIES, INTERVADE_MAX_WAYPOINTS};
 pub use model::{
     intervade_agent, intervade_agent_state, intervade_command, intervade_command_box, intervade_ibox3,
     intervade_interval, intervade_limits, intervade_sector, intervade_vec3,

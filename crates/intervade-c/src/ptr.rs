@@ -45,8 +45,11 @@ pub(crate) fn slice<'a, T>(p: *const T, len: usize, name: &'static str) -> Resul
         return Ok(&[]);
     }
     check(p, name)?;
-    if len.checked_mul(size_of::<T>()).is_none_or(|bytes| bytes > isize::MAX as usize) {
-        return Err(Failure::capacity(name, "length overflows the address space"));
+    // No object is larger than isize::MAX bytes.
+    let most = isize::MAX as usize / size_of::<T>().max(1);
+    if len > most {
+        return Err(Failure::invalid(name, "has {value} elements, more than the address space holds ({bound})")
+            .with_numbers(most, len));
     }
     // SAFETY: non-NULL, aligned, size within isize::MAX (checked); `len` live, initialised
     // elements by the API contract, not mutated during the call.

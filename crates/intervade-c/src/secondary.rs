@@ -4,6 +4,7 @@
 //! is set; `radius` is the secondary's radius (added to the primary's).
 
 use crate::error::Failure;
+use crate::limits::INTERVADE_MAX_WAYPOINTS;
 use crate::model::{intervade_command, intervade_ibox3, intervade_interval, intervade_limits, intervade_vec3};
 use intervade_core::secondary::{
     ConstantVelocity, Cooperative, Obstacle, RandomMover, SensedState, Waypoint, Waypoints,
@@ -74,7 +75,7 @@ pub struct intervade_waypoint {
 pub struct intervade_waypoints {
     /// `len` waypoints by strictly increasing time.
     pub points: *const intervade_waypoint,
-    /// Number of waypoints, at least 1.
+    /// Number of waypoints, `1..=INTERVADE_MAX_WAYPOINTS`.
     pub len: usize,
     /// Bound on the deviation from the path, per axis (m).
     pub tolerance: f64,
@@ -207,6 +208,13 @@ impl intervade_secondary {
             }
             3 => {
                 let w = unsafe { self.data.waypoints };
+                Failure::at_most(
+                    "waypoints.len",
+                    w.len,
+                    INTERVADE_MAX_WAYPOINTS,
+                    "must be at most {bound} (INTERVADE_MAX_WAYPOINTS), not {value}",
+                )
+                .map_err(|f| Failure { prefix: "secondaries", index: Some(index), ..f })?;
                 let points = crate::ptr::slice(w.points, w.len, "waypoints.points").map_err(|f| Failure {
                     prefix: "secondaries",
                     index: Some(index),

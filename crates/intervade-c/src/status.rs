@@ -23,11 +23,15 @@ pub enum intervade_status {
     INTERVADE_STATUS_OUT_OF_RANGE = 6,
     /// A panic inside the library (a bug): caught at the boundary, nothing was unwound into C.
     INTERVADE_STATUS_PANIC = 7,
+    /// The workspace or handle is in use by another call (a re-entrant call from a cost
+    /// callback, or another thread): one call at a time each. Nothing was done; retry once
+    /// the other call has returned, or give each thread its own.
+    INTERVADE_STATUS_BUSY = 8,
 }
 
 impl intervade_status {
     /// Every status, by code.
-    pub const ALL: [intervade_status; 8] = [
+    pub const ALL: [intervade_status; 9] = [
         Self::INTERVADE_STATUS_OK,
         Self::INTERVADE_STATUS_NULL_POINTER,
         Self::INTERVADE_STATUS_MISALIGNED,
@@ -36,6 +40,7 @@ impl intervade_status {
         Self::INTERVADE_STATUS_BAD_WORKSPACE,
         Self::INTERVADE_STATUS_OUT_OF_RANGE,
         Self::INTERVADE_STATUS_PANIC,
+        Self::INTERVADE_STATUS_BUSY,
     ];
 
     /// The name as spelled in C, NUL-terminated.
@@ -49,6 +54,7 @@ impl intervade_status {
             Self::INTERVADE_STATUS_BAD_WORKSPACE => c"INTERVADE_STATUS_BAD_WORKSPACE",
             Self::INTERVADE_STATUS_OUT_OF_RANGE => c"INTERVADE_STATUS_OUT_OF_RANGE",
             Self::INTERVADE_STATUS_PANIC => c"INTERVADE_STATUS_PANIC",
+            Self::INTERVADE_STATUS_BUSY => c"INTERVADE_STATUS_BUSY",
         }
     }
 }

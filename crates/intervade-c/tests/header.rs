@@ -14,6 +14,10 @@ fn generate() -> String {
 }
 
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "cbindgen parses the whole source tree (file system access, hours under Miri); no unsafe code of this crate involved"
+)]
 fn committed_header_is_current() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("include/intervade.h");
     let fresh = generate();
@@ -30,6 +34,10 @@ fn committed_header_is_current() {
 
 /// The defaults the header documents for `intervade_config_default` are the core's.
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "cbindgen parses the whole source tree (file system access, hours under Miri); no unsafe code of this crate involved"
+)]
 fn documented_defaults_are_the_cores() {
     use intervade_core::{Config, Method};
     // What cbindgen writes (the committed header is that, by the test above).

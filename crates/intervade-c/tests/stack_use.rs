@@ -111,6 +111,10 @@ fn configs() -> Vec<Config> {
 }
 
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "FFI into libc (pthread_attr_setstack: a thread on a caller-provided stack), which Miri cannot call"
+)]
 fn worst_case_stack_of_a_decision() {
     let baseline = painted(&mut || {});
     let path = [
@@ -162,6 +166,10 @@ fn worst_case_stack_of_a_decision() {
 }
 
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "FFI into libc (pthread_attr_setstack: a thread on a caller-provided stack), which Miri cannot call"
+)]
 fn worst_case_stack_through_the_c_abi() {
     use intervade_c::*;
     let baseline = painted(&mut || {});

@@ -387,12 +387,14 @@ fn facade_equals_rust(config: SwarmConfig, steps: usize) {
 }
 
 #[test]
+#[cfg_attr(miri, ignore = "800 decisions of a 10-agent swarm (the ABI and the Rust swarm, 40 steps): hours under Miri")]
 fn the_facade_through_the_abi_decides_as_the_rust_swarm() {
     let base = SwarmConfig { dt: 0.1, horizon: 0.2, seed: 3, ..SwarmConfig::default() };
     facade_equals_rust(base, 40);
 }
 
 #[test]
+#[cfg_attr(miri, ignore = "480 decisions of a 10-agent swarm over three settings: hours under Miri")]
 fn the_facade_through_the_abi_decides_as_the_rust_swarm_with_other_settings() {
     let mut paving = SwarmConfig {
         dt: 0.1,
@@ -492,6 +494,7 @@ impl Drop for Pair {
 }
 
 #[test]
+#[cfg_attr(miri, ignore = "dozens of robot decisions compared with the Rust robot: over 20 minutes under Miri; a robot decision runs under Miri in tests/raw_bytes.rs")]
 fn the_robot_through_the_abi_decides_as_the_rust_robot_and_messages_round_trip() {
     let config = SwarmConfig { dt: 0.1, horizon: 0.2, seed: 5, ..SwarmConfig::default() };
     let robots = Pair::new(&config, 4);
@@ -1305,6 +1308,10 @@ fn unknown_ids_indices_and_handles_are_reported() {
 /// A handle serves one call at a time: a call while another thread's runs fails, naming the
 /// handle, instead of racing.
 #[test]
+#[cfg_attr(
+    miri,
+    ignore = "a timed 2 s loop of 60-agent swarm decisions; the busy flag is covered under Miri by swarm::handles::tests and tests/workspace_abi.rs"
+)]
 fn a_handle_in_use_by_another_thread_is_refused() {
     #[derive(Clone, Copy)]
     struct Shared(*mut intervade_swarm);
@@ -1341,9 +1348,7 @@ fn a_handle_in_use_by_another_thread_is_refused() {
         let mut k = 0;
         while !stop2.load(std::sync::atomic::Ordering::Relaxed) && k < 200 {
             let st = intervade_swarm_decide(shared.0, 0.0, null_mut(), &mut e);
-            assert!(
-                st == INTERVADE_STATUS_OK || (st == INTERVADE_STATUS_INVALID_ARGUMENT && text(&e.field) == "swarm")
-            );
+            assert!(st == INTERVADE_STATUS_OK || (st == INTERVADE_STATUS_BUSY && text(&e.field) == "swarm"));
             k += 1;
         }
     });
@@ -1355,7 +1360,7 @@ fn a_handle_in_use_by_another_thread_is_refused() {
         match st {
             INTERVADE_STATUS_OK => fine += 1,
             _ => {
-                expect(st, &e, INTERVADE_STATUS_INVALID_ARGUMENT, "swarm");
+                expect(st, &e, INTERVADE_STATUS_BUSY, "swarm");
                 assert!(text(&e.reason).starts_with("is in use by another call"));
                 busy += 1;
             }

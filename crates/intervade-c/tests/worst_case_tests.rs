@@ -80,6 +80,7 @@ fn tests_of(a: &Agent, secondaries: &[Secondary], config: &Config) -> usize {
 }
 
 #[test]
+#[cfg_attr(miri, ignore = "thousands of worst-case decisions of the core (no unsafe code, no C ABI): hours under Miri")]
 fn the_bound_is_reached_by_secondaries_undecided_everywhere() {
     for pitch_rate in [0.0, 0.5] {
         let a = agent(pitch_rate);
@@ -120,6 +121,7 @@ fn the_bound_is_reached_by_secondaries_undecided_everywhere() {
 }
 
 #[test]
+#[cfg_attr(miri, ignore = "thousands of worst-case decisions of the core (no unsafe code, no C ABI): hours under Miri")]
 fn the_fast_path_term_reaches_n() {
     // n - 1 neighbours free of all of U, then one undecided everywhere: the fast path tests
     // all n, each free one costs one more test (of U), the last one the full bisection.
@@ -180,6 +182,7 @@ fn random_secondary(rng: &mut Rng) -> Secondary<'static> {
 }
 
 #[test]
+#[cfg_attr(miri, ignore = "thousands of worst-case decisions of the core (no unsafe code, no C ABI): hours under Miri")]
 fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
     let mut rng = Rng(0x1234_5678_9abc_def1);
     let strategies = [Strategy::GoalDirected, Strategy::Fastest, Strategy::LeastChange, Strategy::MostClearance];

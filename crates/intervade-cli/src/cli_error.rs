@@ -81,5 +81,14 @@ impl fmt::Display for CliError {
 
 impl core::error::Error for CliError {}
 
+/// A number short enough for a message: `1e300`, not 301 digits.
+pub fn number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-6..1e16).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Shorthand for results of the tool.
 pub type CliResult<T> = Result<T, CliError>;

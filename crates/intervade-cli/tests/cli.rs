@@ -603,3 +603,229 @@ fn simulate_and_compare_reject_bad_input() {
     std::fs::write(&wrong_type, "name = \"w\"\n[agents]\nradius = \"big\"\n").unwrap_or_default();
     bad_input(&["simulate", wrong_type.to_str().unwrap_or(""), "--out", out], &["wrong_type.toml", "radius"]);
 }
+
+// ---------------------------------------------------------------- hardening (issue 10)
+
+/// A change to the example problem.
+type Change = fn(&mut Value);
+
+/// Runs the binary, killing it after `secs` seconds: a hang fails the test instead of
+/// stalling the run. `None` when it had to be killed.
+fn run_within(args: &[&str], secs: u64) -> Option<Output> {
+    use std::process::Stdio;
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("cannot run {BIN}: {e}"));
+    let start = std::time::Instant::now();
+    loop {
+        match child.try_wait() {
+            Ok(Some(_)) => return child.wait_with_output().ok(),
+            Ok(None) if start.elapsed().as_secs() < secs => std::thread::sleep(std::time::Duration::from_millis(20)),
+            _ => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return None;
+            }
+        }
+    }
+}
+
+#[test]
+fn free_rejects_trailing_garbage() {
+    let dir = scratch("trailing_garbage");
+    let text = std::fs::read_to_string(data("example_problem.json")).unwrap_or_default();
+    for (name, tail) in [("garbage.json", " garbage"), ("second.json", "\n{}"), ("comma.json", ",")] {
+        let file = dir.join(name);
+        std::fs::write(&file, format!("{text}{tail}")).unwrap_or_default();
+        bad_input(&["free", file.to_str().unwrap_or("")], &[name, "invalid JSON", "trailing"]);
+    }
+    // Trailing white space is not garbage.
+    let file = dir.join("spaces.json");
+    std::fs::write(&file, format!("{text}\n\n  \t\n")).unwrap_or_default();
+    ok(&["free", file.to_str().unwrap_or(""), "--json"]);
+}
+
+/// serde reads a struct from a sequence by field order; the problem format has named
+/// fields only, so an array where an object is expected is rejected at its path.
+#[test]
+fn free_rejects_an_array_where_an_object_is_expected() {
+    use serde_json::json as j;
+    let cases: [(&str, Change, &str); 9] = [
+        (
+            "seq_primary",
+            |p| {
+                p["primary"] = j!([[0.0, 0.0, 0.0], 1.0, null, 0.0, null, null, 0.3,
+                    {"speed_max": 2.0, "accel_max": 4.0, "yaw_rate_max_deg": 120.0}])
+            },
+            "primary",
+        ),
+        ("seq_limits", |p| p["primary"]["limits"] = j!([0.0, 2.0, 4.0, 2.0]), "primary.limits"),
+        ("seq_config", |p| p["config"] = j!([0.125]), "config"),
+        ("seq_method", |p| p["config"]["method"] = j!(["bisect", [8, 8, 8]]), "config.method"),
+        (
+            "seq_secondary",
+            |p| p["secondaries"][0] = j!([null, "static_sphere", 0.2, [1.1, 0.1, 0.0]]),
+            "secondaries[0]",
+        ),
+        ("seq_waypoint", |p| p["secondaries"][3]["points"][0] = j!([0.0, [1.8, 1.2, 0.0]]), "secondaries[3].points[0]"),
+        ("seq_shared", |p| p["secondaries"][5]["shared"] = j!([1.0, 2.6]), "secondaries[5].shared"),
+        (
+            "seq_preferred",
+            |p| {
+                p.as_object_mut().map(|m| m.remove("goal"));
+                p["preferred"] = j!([1.0, 0.0]);
+            },
+            "preferred",
+        ),
+        ("seq_top", |p| *p = j!([p.clone()]), ""),
+    ];
+    for (test, change, field) in cases {
+        free_rejects(test, change, &[field, "invalid type: sequence", "expected"]);
+    }
+}
+
+#[test]
+fn free_rejects_max_boxes_beyond_the_bound() {
+    for (test, value) in
+        [("max_boxes_u64", u64::MAX), ("max_boxes_1e9", 1_000_000_000), ("max_boxes_2_20_1", (1 << 20) + 1)]
+    {
+        free_rejects(
+            test,
+            |p| p["config"]["method"] = serde_json::json!({"kind": "paving", "max_boxes": value}),
+            &["config.method.max_boxes", "1048576", &value.to_string()],
+        );
+    }
+}
+
+#[test]
+fn free_rejects_a_yaw_beyond_the_bound() {
+    free_rejects("yaw_1e300", |p| p["primary"]["yaw_deg"] = 1e300.into(), &["primary.yaw_deg", "2^20", "1e300"]);
+    free_rejects(
+        "yaw_rad",
+        |p| {
+            p["primary"].as_object_mut().map(|m| m.remove("yaw_deg"));
+            p["primary"]["yaw"] = (-2e6).into();
+        },
+        &["primary.yaw", "2^20", "-2000000"],
+    );
+    free_rejects(
+        "secondary_yaw",
+        |p| p["secondaries"][4]["yaw_deg"] = serde_json::json!([0.0, 1e300]),
+        &["secondaries[4].yaw_deg", "2^20"],
+    );
+    free_rejects(
+        "shared_yaw",
+        |p| p["secondaries"][5]["shared"]["yaw_deg"] = 1e300.into(),
+        &["secondaries[5].shared.yaw_deg", "2^20"],
+    );
+    free_rejects(
+        "preferred_yaw",
+        |p| {
+            p.as_object_mut().map(|m| m.remove("goal"));
+            p["preferred"] = serde_json::json!({"speed": 1.0, "yaw": 1e300});
+        },
+        &["preferred.yaw", "2^20"],
+    );
+}
+
+/// `|goal − from|²` overflows beyond ~1e154 m: the preferred speed must stay `speed_max`.
+#[test]
+fn free_toward_a_far_goal_keeps_the_speed() {
+    for (test, goal) in [("goal_1e200", [1e200, 0.0, 0.0]), ("goal_max", [1.7e308, -1.7e308, 1.7e308])] {
+        let out = free_json(test, |p| p["goal"] = serde_json::json!(goal));
+        assert_eq!(out["preferred"]["speed"], 2.0, "{test}: {}", out["preferred"]);
+    }
+}
+
+/// `free --figure` on extreme values: a clear error (exit 2, naming `--figure`) or a
+/// figure, never a panic (exit 101) or a hang.
+#[test]
+fn free_figure_never_panics_or_hangs() {
+    use serde_json::json as j;
+    let refused: [(&str, Change); 8] = [
+        ("fig_radius", |p| p["primary"]["radius"] = 1e308.into()),
+        ("fig_secondary_radius", |p| p["secondaries"][0]["radius"] = 1e308.into()),
+        ("fig_tolerance", |p| p["secondaries"][3]["tolerance"] = 1e308.into()),
+        ("fig_width", |p| p["secondaries"][4]["position"][0] = j!([-1e308, 1e308])),
+        ("fig_position", |p| p["primary"]["position"] = j!([1.7e308, 0.0, 0.0])),
+        ("fig_position_neg", |p| p["primary"]["position"] = j!([-1.7e308, -1.7e308, 0.0])),
+        ("fig_center", |p| p["secondaries"][0]["center"] = j!([1.7e308, 0.0, 0.0])),
+        ("fig_speed", |p| {
+            p["primary"]["limits"]["speed_max"] = 1e300.into();
+            p["primary"]["limits"]["accel_max"] = 1e300.into();
+        }),
+    ];
+    let drawn: [(&str, Change); 6] = [
+        ("fig_speed_limit", |p| p["primary"]["limits"]["speed_max"] = 1e300.into()),
+        ("fig_far_goal", |p| p["goal"] = j!([1e300, 0.0, 0.0])),
+        ("fig_far_position", |p| p["primary"]["position"] = j!([1e6, -1e6, 0.0])),
+        ("fig_far_secondary", |p| p["secondaries"][0]["center"] = j!([1e8, 0.0, 0.0])),
+        ("fig_tiny_radius", |p| p["primary"]["radius"] = 1e-300.into()),
+        ("fig_fast_preferred", |p| {
+            p.as_object_mut().map(|m| m.remove("goal"));
+            p["preferred"] = j!({"speed": 1e6});
+        }),
+    ];
+    let check = |test: &str, change: Change, refuse: bool| {
+        let file = broken(test, change);
+        let png = file.with_extension("png");
+        let args = ["free", file.to_str().unwrap_or(""), "--figure", png.to_str().unwrap_or("")];
+        let o = run_within(&args, 60).unwrap_or_else(|| panic!("{test}: still running after 60 s"));
+        let err = stderr(&o);
+        if refuse {
+            assert_eq!(o.status.code(), Some(2), "{test}: {err}");
+            assert!(err.contains("--figure") && err.contains("1e9"), "{test}: {err}");
+        } else {
+            assert!(o.status.success(), "{test}: {err}");
+            assert!(png.exists(), "{test}: no figure");
+        }
+    };
+    for (test, change) in refused {
+        check(test, change, true);
+    }
+    for (test, change) in drawn {
+        check(test, change, false);
+    }
+}
+
+/// Huge counts on the command line: a clear error naming the option and the bound, never
+/// an allocation failure or an endless run.
+#[test]
+fn simulate_rejects_huge_counts() {
+    let dir = scratch("huge_counts");
+    let out = dir.to_str().unwrap_or("");
+    let max = u64::MAX.to_string();
+    bad_input(&["simulate", "circle-2d", "--steps", &max, "--out", out], &["--steps", "10000000", &max]);
+    bad_input(&["compare", "circle-2d", "--steps", &max], &["--steps", "10000000"]);
+    bad_input(&["simulate", "circle-2d", "--steps", "0", "--out", out], &["--steps"]);
+    for n in [max.as_str(), "1000000000"] {
+        let o = run_within(&["simulate", "circle-2d", "--agents", n, "--out", out], 60).expect("finishes");
+        assert_eq!(o.status.code(), Some(2), "--agents {n}: {}", stderr(&o));
+        assert!(stderr(&o).contains("agents") && stderr(&o).contains("1000000"), "{}", stderr(&o));
+    }
+}
+
+/// A run whose paths reach far beyond what a figure can show (an obstacle at 1.7e308 m)
+/// gets a clear error naming the figure (exit 2), after its data files; never a hang.
+#[test]
+fn simulate_figures_refuse_extreme_extents() {
+    let dir = scratch("far_scenario");
+    let toml = dir.join("far.toml");
+    std::fs::write(
+        &toml,
+        "name = \"far\"\nsteps = 3\n[agents]\nradius = 0.5\nspeed_max = 2.0\naccel_max = 2.0\nyaw_rate_max = 2.0\n\
+         [[agent]]\nkind = \"cooperative\"\nposition = [0.0, 0.0, 0.0]\ngoal = [10.0, 0.0, 0.0]\n\
+         [[obstacle]]\nkind = \"sphere\"\ncenter = [1.7e308, 0.0, 0.0]\nradius = 1.0\n",
+    )
+    .unwrap_or_default();
+    let out = dir.join("out");
+    let args = ["simulate", toml.to_str().unwrap_or(""), "--out", out.to_str().unwrap_or("")];
+    let o = run_within(&args, 60).expect("simulate still running after 60 s");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("paths_top.png") && err.contains("1e9"), "{err}");
+    assert!(out.join("metrics.json").exists() && out.join("trajectories.csv").exists());
+}

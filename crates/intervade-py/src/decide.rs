@@ -9,7 +9,7 @@ use intervade::inclusion::TimeBisection;
 use intervade::{Command, CommandBox, Config, Continuation, Fallback, Method, Secondary, Strategy};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyInt};
 use std::cell::RefCell;
 
 /// Names accepted for `strategy`.
@@ -19,9 +19,44 @@ pub const FALLBACKS: &str = "max_clearance, brake";
 /// Names accepted for `continuation`.
 pub const CONTINUATIONS: &str = "hold, brake";
 
-/// A count (`>= 0`) from a Python int, as a `ValueError` naming `field` if negative.
-pub fn count(field: &str, v: i64) -> PyResult<usize> {
-    usize::try_from(v).map_err(|_| invalid(field, "must be non-negative"))
+/// A count argument: any Python int, however large. The conversion never fails on the
+/// value (an `OverflowError`): [`count`] refuses a negative one naming the field, and a huge
+/// one saturates, for the core's check of the field's bound to refuse it.
+#[derive(Clone, Copy)]
+pub enum CountArg {
+    /// An int that fits in `i64`.
+    Value(i64),
+    /// Above `i64::MAX`.
+    Huge,
+    /// Below `i64::MIN`.
+    Negative,
+}
+
+impl From<usize> for CountArg {
+    fn from(n: usize) -> Self {
+        i64::try_from(n).map_or(Self::Huge, Self::Value)
+    }
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for CountArg {
+    type Error = PyErr;
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        match obj.extract::<i64>() {
+            Ok(v) => Ok(Self::Value(v)),
+            Err(_) if obj.is_instance_of::<PyInt>() => Ok(if obj.lt(0)? { Self::Negative } else { Self::Huge }),
+            Err(e) => Err(e),
+        }
+    }
+}
+
+/// A count (`>= 0`) from a Python int, as a `ValueError` naming `field` if negative; one
+/// beyond `usize` is `usize::MAX` (above every bound the core checks).
+pub fn count(field: &str, v: CountArg) -> PyResult<usize> {
+    match v {
+        CountArg::Value(v) => usize::try_from(v).map_err(|_| invalid(field, "must be non-negative")),
+        CountArg::Huge => Ok(usize::MAX),
+        CountArg::Negative => Err(invalid(field, "must be non-negative")),
+    }
 }
 
 /// Settings of a decision (keyword-only): method "seed" | "bisect" | "paving" with its
@@ -79,18 +114,18 @@ fn method_name(m: &Method) -> &'static str {
 fn default_method() -> String {
     method_name(&Config::default().method).to_string()
 }
-fn default_steps() -> (i64, i64, i64) {
-    let [r, y, p] = Method::DEFAULT_STEPS.map(|n| i64::try_from(n).unwrap_or(i64::MAX));
+fn default_steps() -> (CountArg, CountArg, CountArg) {
+    let [r, y, p] = Method::DEFAULT_STEPS.map(CountArg::from);
     (r, y, p)
 }
-fn default_max_boxes() -> i64 {
-    i64::try_from(Method::DEFAULT_MAX_BOXES).unwrap_or(i64::MAX)
+fn default_max_boxes() -> CountArg {
+    Method::DEFAULT_MAX_BOXES.into()
 }
-fn default_time_slices() -> i64 {
-    i64::try_from(Config::default().time.max_slices).unwrap_or(i64::MAX)
+fn default_time_slices() -> CountArg {
+    Config::default().time.max_slices.into()
 }
-fn default_grid() -> i64 {
-    i64::try_from(Config::default().grid).unwrap_or(i64::MAX)
+fn default_grid() -> CountArg {
+    Config::default().grid.into()
 }
 
 #[pymethods]
@@ -104,17 +139,17 @@ impl PyConfig {
     #[allow(clippy::too_many_arguments)]
     fn new(
         method: String,
-        steps: (i64, i64, i64),
+        steps: (CountArg, CountArg, CountArg),
         eps: f64,
-        max_boxes: i64,
+        max_boxes: CountArg,
         strategy: String,
         fallback: String,
         dt: f64,
         horizon: Option<f64>,
         continuation: String,
         margin: f64,
-        time_slices: i64,
-        grid: i64,
+        time_slices: CountArg,
+        grid: CountArg,
         refine: bool,
     ) -> PyResult<Self> {
         let (method, strategy, fallback, continuation) =

@@ -3,7 +3,7 @@
 //! Invalid values raise [`IntervadeError`], a `ValueError` with `field` and `reason`
 //! attributes (and `file` for scenarios); wrong types raise `TypeError` naming the field.
 
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 
 pyo3::create_exception!(
@@ -14,6 +14,20 @@ pyo3::create_exception!(
      `reason` (e.g. \"must be non-negative\") attributes say what was rejected and why; `file` is \
      set (else None) for scenario files."
 );
+
+pyo3::create_exception!(
+    intervade,
+    IntervadeWarning,
+    PyUserWarning,
+    "Something suspect but not invalid, e.g. agents of a scenario that start in contact: a \
+     UserWarning issued on load (`Scenario.warnings` lists them too)."
+);
+
+/// Issues an [`IntervadeWarning`] (an exception if warnings are errors).
+pub fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
+    let text = std::ffi::CString::new(message.replace('\0', " ")).unwrap_or_default();
+    PyErr::warn(py, &py.get_type::<IntervadeWarning>(), &text, 1)
+}
 
 /// An [`IntervadeError`] for `field` with `reason`, located in `file` if any.
 pub fn invalid_in(file: Option<&str>, field: &str, reason: &str) -> PyErr {

@@ -33,6 +33,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("IntervadeError", py.get_type::<errors::IntervadeError>())?;
+    m.add("IntervadeWarning", py.get_type::<errors::IntervadeWarning>())?;
     m.add_class::<model::PyInterval>()?;
     m.add_class::<model::PyInclusion>()?;
     m.add_class::<model::PyLimits>()?;

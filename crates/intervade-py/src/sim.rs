@@ -703,6 +703,16 @@ impl PySimulation {
     }
 }
 
+impl PyScenario {
+    /// The scenario, its warnings issued.
+    fn warned(py: Python<'_>, s: Scenario) -> PyResult<Self> {
+        for w in s.warnings() {
+            crate::errors::warn(py, &w.to_string())?;
+        }
+        Ok(Self(s))
+    }
+}
+
 /// A scenario: settings, agents and a step budget, from a standard name (`Scenario.BUILTIN`)
 /// or a TOML file (fields in crates/intervade-sim/docs/scenarios.md), validated on load.
 #[pyclass(name = "Scenario", module = "intervade", frozen)]
@@ -711,18 +721,27 @@ pub struct PyScenario(pub Scenario);
 
 #[pymethods]
 impl PyScenario {
-    /// A standard scenario by name, else a TOML file at that path.
+    /// A standard scenario by name, else a TOML file at that path. Its `warnings` are
+    /// issued as `IntervadeWarning`s.
     #[staticmethod]
-    fn load(name_or_path: std::path::PathBuf) -> PyResult<Self> {
+    fn load(py: Python<'_>, name_or_path: std::path::PathBuf) -> PyResult<Self> {
         let s = name_or_path.to_string_lossy();
-        Scenario::load(&s).map(Self).map_err(scenario_err)
+        Scenario::load(&s).map_err(scenario_err).and_then(|s| Self::warned(py, s))
     }
 
-    /// Parses and validates TOML text; `file` names it in errors.
+    /// Parses and validates TOML text; `file` names it in errors. Its `warnings` are issued
+    /// as `IntervadeWarning`s.
     #[staticmethod]
     #[pyo3(signature = (text, file="<string>"))]
-    fn parse(text: &str, file: &str) -> PyResult<Self> {
-        Scenario::parse(file, text).map(Self).map_err(scenario_err)
+    fn parse(py: Python<'_>, text: &str, file: &str) -> PyResult<Self> {
+        Scenario::parse(file, text).map_err(scenario_err).and_then(|s| Self::warned(py, s))
+    }
+
+    /// What the load found suspect but not invalid ("file: field: reason" each): agents
+    /// that start in contact with each other or with an obstacle.
+    #[getter]
+    fn warnings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        PyTuple::new(py, self.0.warnings().iter().map(|w| w.to_string()))
     }
 
     /// The embedded TOML text of a standard scenario, else None.
@@ -736,6 +755,20 @@ impl PyScenario {
     #[pyo3(name = "BUILTIN")]
     fn builtin(py: Python<'_>) -> PyResult<Py<PyTuple>> {
         Ok(PyTuple::new(py, Scenario::BUILTIN)?.unbind())
+    }
+
+    /// Most agents a scenario holds, obstacles included.
+    #[classattr]
+    #[pyo3(name = "MAX_AGENTS")]
+    fn max_agents() -> usize {
+        Scenario::MAX_AGENTS
+    }
+
+    /// Largest step budget of a scenario file.
+    #[classattr]
+    #[pyo3(name = "MAX_STEPS")]
+    fn max_steps_bound() -> usize {
+        Scenario::MAX_STEPS
     }
 
     /// Short name, reported in the metrics.

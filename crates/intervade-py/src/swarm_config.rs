@@ -11,6 +11,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde::de::DeserializeOwned;
+use serde::Serialize;
 use serde_json::Value;
 
 /// The swarm's error as an `IntervadeError`.
@@ -36,9 +37,12 @@ pub fn merge(base: &mut Value, changes: Value) {
 }
 
 /// A serde value from JSON, errors naming the field under `prefix` (`config.interval.grid`):
-/// a wrong type is a `TypeError`, anything else an `IntervadeError`.
-pub fn from_value<T: DeserializeOwned>(value: Value, prefix: &str) -> PyResult<T> {
-    serde_path_to_error::deserialize(value).map_err(|e| {
+/// a wrong type is a `TypeError`, anything else an `IntervadeError`. A list where the value's
+/// own form has a dict is a wrong type too: serde's derived structs also read a sequence by
+/// field order (`limits=[0, 2, 1, 1, 0.5, 0.5]`), which would be accepted silently.
+pub fn from_value<T: DeserializeOwned + Serialize>(value: Value, prefix: &str) -> PyResult<T> {
+    let given = value.clone();
+    let out: T = serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
         let field = if path == "." { prefix.to_string() } else { format!("{prefix}.{path}") };
         let reason = e.into_inner().to_string();
@@ -47,7 +51,28 @@ pub fn from_value<T: DeserializeOwned>(value: Value, prefix: &str) -> PyResult<T
         } else {
             invalid(&field, &reason)
         }
-    })
+    })?;
+    if let Some(field) = serde_json::to_value(&out).ok().and_then(|own| list_for_dict(&given, &own, prefix)) {
+        return Err(PyTypeError::new_err(format!(
+            "{field}: invalid type: sequence, expected a dict of named fields (not a list read by field order)"
+        )));
+    }
+    Ok(out)
+}
+
+/// The first field (dotted path under `path`) where `given` has a list and `own`, the same
+/// value's serde form, a dict.
+fn list_for_dict(given: &Value, own: &Value, path: &str) -> Option<String> {
+    match (given, own) {
+        (Value::Array(_), Value::Object(_)) => Some(path.to_string()),
+        (Value::Object(g), Value::Object(o)) => {
+            g.iter().find_map(|(k, v)| o.get(k).and_then(|w| list_for_dict(v, w, &format!("{path}.{k}"))))
+        }
+        (Value::Array(g), Value::Array(o)) => {
+            g.iter().zip(o).enumerate().find_map(|(i, (v, w))| list_for_dict(v, w, &format!("{path}[{i}]")))
+        }
+        _ => None,
+    }
 }
 
 /// A `SwarmConfig` from JSON: the swarm's own schema and checks.

@@ -1,14 +1,16 @@
 //! Continuous-time collision accounting per step (docs/design.md §7) and the run's summary.
 //!
 //! During a step every agent moves from `p` to `p + v·dt`. For each pair with a cooperative
-//! agent whose paths can come within reach, the least distance over the step is exact:
-//! `min_distance_linear` on the relative motion (agent–agent, agent–sphere) or the
-//! segment–box distance (agent–box). A pair is in contact during a step when that distance
-//! is below `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
+//! agent whose paths can come within reach, the least distance over the step is exact, from
+//! the simulator's own geometry (not the core's, which the proofs use; see [`crate::geometry`]):
+//! the closest approach of the two straight-line motions (agent–agent), the distance from the
+//! agent's path to the sphere's centre (agent–sphere), or the segment–box distance
+//! (agent–box). A pair is in contact during a step when that distance is below
+//! `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
 //! contact the step before); a guarantee violation is counted per pair-step in contact that
 //! a proved-free command covered (`AgentDecision::covers`).
 
-use crate::geometry::{min_distance_linear, segment_box_distance};
+use crate::geometry::{moving_points_distance, segment_box_distance, segment_point_distance};
 use crate::metrics::{quantile, Metrics};
 use crate::simulation::{SimAgent, Simulation};
 use crate::spec::{AgentKind, Shape};
@@ -58,12 +60,14 @@ fn covers(decided: &[Option<&AgentDecision>], i: usize, j: usize) -> bool {
 /// Per cooperative agent: least separation ratio, and pairs in contact with a violation flag.
 type AgentContacts = (Option<f64>, Vec<((usize, usize), bool)>);
 
-/// Least distance during the step between agent `a` (velocity `va`) and `b` (`vb`).
+/// Least distance during the step between agent `a` (velocity `va`) and `b` (`vb`): between
+/// centres, or to a box's surface (radius 0).
 fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64 {
     let p = a.state.position;
     match b.kind {
         AgentKind::Static(Shape::Aabb { min, max }) => segment_box_distance(p, p + va * dt, min, max),
-        _ => min_distance_linear(b.state.position - p, vb - va, dt),
+        AgentKind::Static(Shape::Sphere) => segment_point_distance(p, p + va * dt, b.state.position),
+        _ => moving_points_distance(p, va, b.state.position, vb, dt),
     }
 }
 

@@ -3,6 +3,7 @@
 //! recording of trajectories. The TOML `[config]` table of a scenario is this struct.
 
 use crate::error::SimError;
+use crate::scenario::strict::table;
 use intervade::Strategy;
 use intervade_swarm::{non_negative, SwarmConfig};
 pub use intervade_swarm::{IntervalParams, MethodKind, OrcaParams, PotentialParams, Preference, UndecidedModel};
@@ -23,7 +24,8 @@ pub struct Noise {
     pub position: f64,
     /// Velocity error bound per axis (m/s), for sensing non-cooperative movers.
     pub velocity: f64,
-    /// Measurements of non-cooperative movers are this many steps old.
+    /// Measurements of non-cooperative movers are this many steps old (at most
+    /// [`SimConfig::MAX_DELAY_STEPS`]).
     pub delay_steps: usize,
 }
 
@@ -42,12 +44,16 @@ pub struct SimConfig {
     /// Choice among proved-free commands (interval methods).
     pub strategy: Strategy,
     /// Interval-method parameters.
+    #[serde(deserialize_with = "table")]
     pub interval: IntervalParams,
     /// Potential-field parameters.
+    #[serde(deserialize_with = "table")]
     pub potential: PotentialParams,
     /// ORCA parameters.
+    #[serde(deserialize_with = "table")]
     pub orca: OrcaParams,
     /// Sensing noise.
+    #[serde(deserialize_with = "table")]
     pub noise: Noise,
     /// Seed of every random stream (noise, random movers, generators, priorities).
     pub seed: u64,
@@ -72,6 +78,10 @@ impl Default for SimConfig {
 }
 
 impl SimConfig {
+    /// Most steps a sensing delay may span (`noise.delay_steps`): the simulation keeps that
+    /// many past states of every agent.
+    pub const MAX_DELAY_STEPS: usize = 10_000;
+
     /// The swarm's settings with the simulator's defaults for the rest.
     pub fn from_swarm(s: &SwarmConfig) -> Self {
         Self {
@@ -113,11 +123,19 @@ impl SimConfig {
         }
     }
 
-    /// Checks every field.
+    /// Checks every field. Sensing errors reach ORCA (the measured boxes), so they are
+    /// bounded as the swarm's lengths and speeds are (`intervade_swarm::MAX_LENGTH`,
+    /// `MAX_SPEED`).
     pub fn validate(&self) -> Result<(), SimError> {
         self.swarm().validate()?;
-        non_negative("config.noise.position", self.noise.position)?;
-        non_negative("config.noise.velocity", self.noise.velocity)?;
+        intervade_swarm::length("config.noise.position", self.noise.position)?;
+        intervade_swarm::speed("config.noise.velocity", self.noise.velocity)?;
+        if self.noise.delay_steps > Self::MAX_DELAY_STEPS {
+            return Err(SimError::new(
+                "config.noise.delay_steps",
+                format!("must be at most {}, got {}", Self::MAX_DELAY_STEPS, self.noise.delay_steps),
+            ));
+        }
         non_negative("config.goal_tolerance", self.goal_tolerance)
     }
 }

@@ -98,6 +98,12 @@ impl Obstacle {
         }
     }
 
+    /// Checks its radius and shape (`field` names it in errors).
+    pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
+        crate::config_check::length(&format!("{field}.radius"), self.radius)?;
+        self.shape.validate().map_err(|e| SwarmError::core(field, e))
+    }
+
     /// Distance from `p` to its surface (negative inside a sphere, 0 inside a box).
     pub fn surface_distance(&self, p: Vec3) -> f64 {
         (self.closest(p) - p).norm() - self.radius
@@ -109,16 +115,24 @@ impl Mover {
     pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
         let m = self;
         let at = |f: &str| format!("{field}.{f}");
-        crate::config_check::non_negative(&at("radius"), m.radius)?;
+        crate::config_check::body(field, m.radius, None)?;
         match &m.motion {
             MoverMotion::Random { state, limits } => {
                 state.validate(&at("state"))?;
-                limits.validate().map_err(|e| SwarmError::core(field, e))
+                crate::config_check::body(field, m.radius, Some(limits))
             }
             MoverMotion::ConstantVelocity { time, position, velocity } => {
                 crate::config_check::finite(&at("time"), *time)?;
                 check_box(&at("position"), position)?;
-                check_box(&at("velocity"), velocity)
+                crate::measured::check_spread(&at("position"), position)?;
+                check_box(&at("velocity"), velocity)?;
+                // A measured velocity: the declared bound with room for sensing errors.
+                let bound = crate::config_check::MEASURED * crate::config_check::MAX_SPEED;
+                let corner = |pick: fn(intervade::Interval) -> f64| {
+                    Vec3::new(pick(velocity.x), pick(velocity.y), pick(velocity.z))
+                };
+                crate::config_check::velocity_within(&at("velocity"), corner(|i| i.lo), bound)?;
+                crate::config_check::velocity_within(&at("velocity"), corner(|i| i.hi), bound)
             }
             MoverMotion::Waypoints { points, tolerance } => check_waypoints(&at("waypoints"), points, *tolerance),
         }
@@ -126,7 +140,7 @@ impl Mover {
 }
 
 fn check_waypoints(field: &str, points: &[TimedPoint], tolerance: f64) -> Result<(), SwarmError> {
-    crate::config_check::non_negative(&format!("{field}.tolerance"), tolerance)?;
+    crate::config_check::length(&format!("{field}.tolerance"), tolerance)?;
     if points.is_empty() {
         return Err(SwarmError::new(field, "must not be empty"));
     }
@@ -139,7 +153,8 @@ fn check_waypoints(field: &str, points: &[TimedPoint], tolerance: f64) -> Result
             return Err(SwarmError::new(format!("{field}[{k}].t"), "must be strictly increasing"));
         }
     }
-    Ok(())
+    // The velocity a sensor would report (what ORCA sees) is at most the fastest segment's.
+    crate::config_check::speed(&format!("{field}.speed"), crate::seen::path_speed(points))
 }
 
 fn check_box(field: &str, b: &IBox3) -> Result<(), SwarmError> {

@@ -51,7 +51,10 @@ mod swarm;
 mod view;
 
 pub use config::{IntervalParams, MethodKind, OrcaParams, PotentialParams, Preference, SwarmConfig, UndecidedModel};
-pub use config_check::{finite, non_negative, positive};
+pub use config_check::{
+    finite, length, non_negative, positive, speed, time, velocity, MAX_HORIZON_STEPS, MAX_LENGTH, MAX_SPEED, MAX_TIME,
+    MEASURED, MIN_TIME,
+};
 pub use decision::{Against, AgentDecision, Model};
 pub use entity::{Id, Mover, MoverMotion, Obstacle, Target, TimedPoint};
 pub use error::SwarmError;

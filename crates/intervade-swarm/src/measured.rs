@@ -3,7 +3,7 @@
 //! an age `a` its position moves at most `speed_bound·a`, its speed by `accel_max·a`, its
 //! yaw and pitch by their rates times `a` (backward in time too, for a stamp in the future).
 
-use crate::config_check::finite;
+use crate::config_check::{finite, show, MAX_LENGTH, MAX_SPEED, MEASURED};
 use crate::error::SwarmError;
 use intervade::secondary::SensedState;
 use intervade::{AgentState, Command, IBox3, Interval, Limits, Vec3};
@@ -30,10 +30,40 @@ impl Measured {
         Self { time, state: SensedState::exact(state) }
     }
 
-    /// Checks the time and every interval (`field` names it in errors).
+    /// Checks the time and every interval (`field` names it in errors), and the protocol's
+    /// bounds on what reaches ORCA (`crate::config_check`, a measurement's: `MEASURED` times
+    /// the declared ones): speeds at most `MEASURED·MAX_SPEED`, the position box at most
+    /// `MEASURED·MAX_LENGTH` wide on each axis.
     pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
         finite(&format!("{field}.time"), self.time)?;
-        self.state.validate().map_err(|e| SwarmError::new(format!("{field}.{}", e.field), e.reason))
+        self.state.validate().map_err(|e| SwarmError::new(format!("{field}.{}", e.field), e.reason))?;
+        let bound = MEASURED * MAX_SPEED;
+        if self.state.speed.hi > bound {
+            return Err(SwarmError::new(
+                format!("{field}.speed"),
+                format!("must be at most {bound} m/s (ORCA computes in f32), got {}", show(self.state.speed.hi)),
+            ));
+        }
+        check_spread(&format!("{field}.position"), &self.state.position)
+    }
+
+    /// Checks that the measured speed is consistent with `limits` over a step of `dt`: within
+    /// one step of `accel_max` of `[speed_min, speed_max]`, the rule of a controlled agent's
+    /// state (`intervade::CommandBox::admissible`). A mover sensed faster (or slower) than
+    /// its limits allow breaks their promise: its reach, clipped to them, would not hold it.
+    pub fn check_speed(&self, field: &str, limits: &Limits, dt: f64) -> Result<(), SwarmError> {
+        let step = (limits.accel_max * dt).next_up();
+        let s = self.state.speed;
+        if s.lo - step > limits.speed_max || s.hi + step < limits.speed_min {
+            return Err(SwarmError::new(
+                format!("{field}.speed"),
+                format!(
+                    "[{}, {}] is farther from [speed_min, speed_max] = [{}, {}] than one step of accel_max",
+                    s.lo, s.hi, limits.speed_min, limits.speed_max
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Whether it was measured at `now` (up to the rounding of clock arithmetic).
@@ -84,6 +114,21 @@ pub(crate) fn half_diagonal(b: &IBox3) -> f64 {
     } else {
         (d * (1.0 + 1e-12)).next_up()
     }
+}
+
+/// Checks that a position box is at most `MEASURED·MAX_LENGTH` wide on each axis (what is
+/// known of a position: its uncertainty is a length).
+pub(crate) fn check_spread(field: &str, b: &IBox3) -> Result<(), SwarmError> {
+    let bound = MEASURED * MAX_LENGTH;
+    for (axis, i) in [("x", b.x), ("y", b.y), ("z", b.z)] {
+        if i.hi - i.lo > bound {
+            return Err(SwarmError::new(
+                format!("{field}.{axis}"),
+                format!("must be at most {bound} m wide (ORCA computes in f32), got {}", show(i.hi - i.lo)),
+            ));
+        }
+    }
+    Ok(())
 }
 
 pub(crate) fn widen_box(b: IBox3, r: f64) -> IBox3 {

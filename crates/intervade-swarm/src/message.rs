@@ -46,8 +46,7 @@ impl Message {
 
     /// Checks every field (`field` names it in errors).
     pub fn validate(&self, field: &str) -> Result<(), crate::SwarmError> {
-        crate::config_check::non_negative(&format!("{field}.radius"), self.radius)?;
-        self.limits.validate().map_err(|e| crate::SwarmError::core(field, e))?;
+        crate::config_check::body(field, self.radius, Some(&self.limits))?;
         self.state.validate(&format!("{field}.state"))?;
         if let Some(c) = self.command {
             Command::checked(c.speed, c.yaw, c.pitch)

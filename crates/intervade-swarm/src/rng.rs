@@ -1,6 +1,7 @@
 //! Random streams keyed by what they are for, so results do not depend on thread scheduling.
 //! Purposes are small integers, distinct across the crates that draw streams (the swarm uses
-//! [`PRIORITY`] and [`PERTURBATION`]; the simulator its own).
+//! [`PRIORITY`], [`PERTURBATION`] and 6 for ORCA's coincident pairs, `orca.rs`; the simulator
+//! its own).
 
 use rand::rngs::Xoshiro256PlusPlus;
 use rand::SeedableRng;

@@ -54,8 +54,7 @@ impl Robot {
     /// A robot (its settings are validated).
     pub fn new(id: Id, radius: f64, limits: Limits, target: Target, config: SwarmConfig) -> Result<Self, SwarmError> {
         config.validate()?;
-        crate::config_check::non_negative("radius", radius)?;
-        limits.validate().map_err(|e| SwarmError::core("", e))?;
+        crate::config_check::body("", radius, Some(&limits))?;
         check_target(&target)?;
         Ok(Self { id, radius, limits, target, config })
     }
@@ -232,6 +231,17 @@ impl Robot {
     fn view<'a>(&'a self, own: &Measured, around: &Surroundings<'a>, now: f64) -> Result<View<'a>, SwarmError> {
         crate::config_check::finite("now", now)?;
         own.validate("state")?;
+        // What was received is checked like what is added to a swarm: a corrupt message is
+        // an error naming it, never a silently wrong proof.
+        for (k, m) in around.messages.iter().enumerate() {
+            m.validate(&format!("messages[{k}]"))?;
+        }
+        for (k, m) in around.movers.iter().enumerate() {
+            m.validate(&format!("movers[{k}]"))?;
+        }
+        for (k, o) in around.obstacles.iter().enumerate() {
+            o.validate(&format!("obstacles[{k}]"))?;
+        }
         let c = &self.config;
         let state = own.aged(now, &self.limits, self.limits.speed_max);
         let mut seen: Vec<Seen> = Vec::with_capacity(around.messages.len() + around.movers.len());
@@ -322,5 +332,10 @@ pub(crate) fn check_target(target: &Target) -> Result<(), SwarmError> {
     if !v.is_finite() {
         return Err(SwarmError::new(field, "must be finite (not NaN or infinite)"));
     }
-    Ok(())
+    // What reaches ORCA as the preferred velocity (f32) is bounded.
+    match target {
+        Target::Goal(_) => Ok(()),
+        Target::Velocity(v) => crate::config_check::velocity(field, *v),
+        Target::Command(c) => crate::config_check::speed(&format!("{field}.speed"), c.speed),
+    }
 }

@@ -91,7 +91,7 @@ impl Swarm {
     pub fn add_mover(&mut self, radius: f64, motion: MoverMotion) -> Result<Id, SwarmError> {
         let id = self.next_id();
         let mover = Mover { id, radius, motion };
-        mover.validate(&format!("agents[{id}]"))?;
+        check_mover(&mover, self.config.dt)?;
         self.entities.push(Entity::Mover(mover));
         Ok(id)
     }
@@ -99,9 +99,9 @@ impl Swarm {
     /// Adds a static obstacle: a sphere (a point and its radius) or a box (radius 0).
     pub fn add_obstacle(&mut self, shape: Shape, radius: f64) -> Result<Id, SwarmError> {
         let id = self.next_id();
-        crate::config_check::non_negative(&Self::field(id, "radius"), radius)?;
-        shape.validate().map_err(|e| SwarmError::core(&format!("agents[{id}]"), e))?;
-        self.entities.push(Entity::Obstacle(Obstacle { id, shape, radius }));
+        let obstacle = Obstacle { id, shape, radius };
+        obstacle.validate(&format!("agents[{id}]"))?;
+        self.entities.push(Entity::Obstacle(obstacle));
         Ok(id)
     }
 
@@ -144,11 +144,12 @@ impl Swarm {
 
     /// Replaces a mover's motion (its new measurement, or a new path).
     pub fn set_mover_motion(&mut self, id: Id, motion: MoverMotion) -> Result<(), SwarmError> {
+        let dt = self.config.dt;
         let Entity::Mover(m) = self.slot(id)? else {
             return Err(SwarmError::new(format!("agents[{id}]"), "is not a mover"));
         };
         let mover = Mover { motion, ..m.clone() };
-        mover.validate(&format!("agents[{id}]"))?;
+        check_mover(&mover, dt)?;
         *m = mover;
         Ok(())
     }
@@ -235,6 +236,17 @@ impl Swarm {
         self.outcome = Outcome { rounds, decisions };
         Ok(&self.outcome)
     }
+}
+
+/// A mover's checks (`Mover::validate`), and for a random one, that its measured speed is
+/// consistent with its limits over one step of `dt`, as a controlled agent's must be.
+fn check_mover(mover: &Mover, dt: f64) -> Result<(), SwarmError> {
+    let field = format!("agents[{}]", mover.id);
+    mover.validate(&field)?;
+    if let MoverMotion::Random { state, limits } = &mover.motion {
+        state.check_speed(&format!("{field}.state"), limits, dt)?;
+    }
+    Ok(())
 }
 
 /// Per agent, the agents and movers its broad phase may keep: those in the grid cells

@@ -113,12 +113,34 @@ fn extreme_but_finite_values_return() {
         pitch_max: 1.5,
     };
     let mut s = Swarm::new(SwarmConfig { horizon: 0.5, ..SwarmConfig::default() }).unwrap();
-    let state = |p: Vec3, yaw: f64| Measured::exact(0.0, &AgentState { position: p, speed: big, yaw, pitch: 0.0 });
+    let state = |p: Vec3, speed: f64| Measured::exact(0.0, &AgentState { position: p, speed, yaw: 0.0, pitch: 0.0 });
     let v = Target::Velocity(Vec3::new(1.0, 0.0, 0.0));
-    s.add_agent(0.5, l, state(Vec3::new(big, 0.0, 0.0), big), v).unwrap();
-    s.add_agent(0.5, l, state(Vec3::new(0.0, big, 0.0), 0.0), v).unwrap();
+    // Speeds beyond the protocol's bound (what reaches ORCA, in f32) are refused, naming it.
+    let e = s.add_agent(0.5, l, state(Vec3::new(big, 0.0, 0.0), 0.0), v).unwrap_err();
+    assert_eq!(e.field, "agents[0].limits.speed_max", "{e}");
+    // At the bound, at the ends of f64.
+    let (top, l) = (intervade_swarm::MAX_SPEED, intervade::Limits { speed_max: intervade_swarm::MAX_SPEED, ..l });
+    s.add_agent(0.5, l, state(Vec3::new(big, 0.0, 0.0), top), v).unwrap();
+    s.add_agent(0.5, l, state(Vec3::new(0.0, big, 0.0), top), v).unwrap();
     // An answer or an error naming a field: either way, it returns.
     if let Err(e) = s.decide(0.0) {
         assert!(!e.field.is_empty());
     }
+}
+
+#[test]
+fn a_corrupt_message_is_an_error_naming_it() {
+    // Found by the swarm fuzz target: a NaN from the network reached ORCA and panicked.
+    let config = SwarmConfig::default();
+    let robot = Robot::new(0, 0.5, holonomic(1.0, 0.125), Target::Goal(Vec3::new(3.0, 0.0, 0.0)), config).unwrap();
+    let other = Robot::new(1, 0.5, holonomic(1.0, 0.125), Target::Goal(Vec3::ZERO), config).unwrap();
+    let mut message = other.announce(&at(1.0));
+    message.state.state.speed = Interval::new_unchecked(f64::NAN, f64::NAN);
+    let around = Surroundings { messages: &[message], ..Surroundings::default() };
+    let e = robot.decide(&at(0.0), &around, 0.0).unwrap_err();
+    assert!(e.field.starts_with("messages[0]."), "{e:?}");
+    message.radius = f64::INFINITY;
+    message.state = at(1.0);
+    let around = Surroundings { messages: &[message], ..Surroundings::default() };
+    assert_eq!(robot.decide(&at(0.0), &around, 0.0).unwrap_err().field, "messages[0].radius");
 }

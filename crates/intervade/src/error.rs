@@ -50,3 +50,21 @@ pub(crate) fn positive(field: &'static str, x: crate::Real) -> Result<crate::Rea
         Ok(x)
     }
 }
+
+/// Why a yaw beyond [`crate::model::MAX_YAW`] is rejected.
+#[cfg(not(feature = "f32"))]
+const YAW_REASON: &str = "must be within [-2^20, 2^20] rad (MAX_YAW): farther out, rounding would shrink the \
+                          yaw range of a step, yaw ± yaw_rate_max·dt, toward a point";
+/// Why a yaw beyond [`crate::model::MAX_YAW`] is rejected.
+#[cfg(feature = "f32")]
+const YAW_REASON: &str = "must be within [-2^12, 2^12] rad (MAX_YAW in f32): farther out, rounding would shrink \
+                          the yaw range of a step, yaw ± yaw_rate_max·dt, toward a point";
+
+/// `Ok(x)` if `x` is a yaw within `±MAX_YAW` (finite), else an error naming `field`.
+pub(crate) fn yaw(field: &'static str, x: crate::Real) -> Result<crate::Real, Error> {
+    if finite(field, x)?.abs() > crate::model::MAX_YAW {
+        Err(Error::new(field, YAW_REASON))
+    } else {
+        Ok(x)
+    }
+}

@@ -10,6 +10,7 @@
 #include "intervade.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -138,7 +139,7 @@ static void decision_loop(void) {
   MUST(intervade_config_default(&config, NULL));
   config.horizon = 0.5; /* four steps of look-ahead */
   CHECK(config.method == INTERVADE_METHOD_BISECT && config.dt == 0.125, "default config: bisect, dt 0.125 s");
-  CHECK(config.continuation == INTERVADE_CONTINUATION_HOLD && config.refine,
+  CHECK(config.continuation == INTERVADE_CONTINUATION_HOLD && config.refine == 1,
         "default config: continuation hold, refinement on");
 
   const intervade_limits limits = ground_limits();
@@ -420,7 +421,7 @@ static void continuation_and_refine(void) {
   for (int c = 0; c < 2; c++) {
     for (int r = 0; r < 2; r++) {
       config.continuation = c == 0 ? INTERVADE_CONTINUATION_HOLD : INTERVADE_CONTINUATION_BRAKE;
-      config.refine = r == 1;
+      config.refine = (uint32_t)r;
       intervade_decision d;
       intervade_error err;
       intervade_status s = intervade_decide(&robot, &preferred, around, 2, &config, ws, &d, &err);
@@ -449,12 +450,168 @@ static void continuation_and_refine(void) {
   CHECK(tests[0][0] <= tests[0][1] && tests[1][0] <= tests[1][1], "refinement only adds inclusion tests");
 }
 
+/* One call at a time per workspace, enforced. The robot heads +x at 1 m/s toward a pillar
+ * (straight on collides); the cost prefers fast and straight ahead, so any command wrongly
+ * taken as free would win. The callback, on its first call, calls intervade_decide on the
+ * workspace of the call in progress (re-entrant), or has another thread do it: refused with
+ * INTERVADE_STATUS_BUSY, and the call in progress decides exactly as it does alone. */
+typedef struct {
+  intervade_workspace *ws;
+  int mode; /* 0: no call back, 1: re-entrant, 2: from another thread */
+  int calls;
+  intervade_status inner;
+  char field[INTERVADE_ERROR_FIELD_LEN];
+} reenter_t;
+
+static intervade_agent heading_x(void) {
+  intervade_agent robot;
+  memset(&robot, 0, sizeof robot);
+  robot.state.speed = 1.0;
+  robot.limits = ground_limits();
+  robot.radius = 0.5;
+  return robot;
+}
+
+static intervade_config short_horizon(void) {
+  intervade_config config;
+  MUST(intervade_config_default(&config, NULL));
+  config.horizon = 0.5;
+  return config;
+}
+
+/* intervade_decide on r->ws, something else entirely (nobody near); the status in r. */
+static void decide_elsewhere(reenter_t *r) {
+  intervade_secondary far;
+  memset(&far, 0, sizeof far);
+  far.kind = INTERVADE_SECONDARY_SPHERE;
+  far.radius = 0.3;
+  far.data.sphere.center = v3(100, 100, 0);
+  const intervade_agent robot = heading_x();
+  const intervade_config config = short_horizon();
+  const intervade_command preferred = {2.0, 0.0, 0.0};
+  intervade_decision d;
+  intervade_error err;
+  r->inner = intervade_decide(&robot, &preferred, &far, 1, &config, r->ws, &d, &err);
+  strncpy(r->field, err.field, sizeof r->field - 1);
+  r->field[sizeof r->field - 1] = 0;
+}
+
+static void *decide_elsewhere_thread(void *arg) {
+  decide_elsewhere((reenter_t *)arg);
+  return NULL;
+}
+
+static double fast_ahead(const intervade_command *c, void *user_data) {
+  reenter_t *r = (reenter_t *)user_data;
+  if (r->calls++ == 0) {
+    if (r->mode == 1) decide_elsewhere(r);
+    if (r->mode == 2) {
+      pthread_t t;
+      if (pthread_create(&t, NULL, decide_elsewhere_thread, r) == 0) pthread_join(t, NULL);
+    }
+  }
+  return -c->speed + 4.0 * fabs(c->yaw);
+}
+
+static void one_call_at_a_time(void) {
+  static _Alignas(INTERVADE_WORKSPACE_ALIGN) unsigned char memory[INTERVADE_WORKSPACE_SIZE(2, 0)];
+  intervade_workspace *ws = NULL;
+  MUST(intervade_workspace_init(memory, sizeof memory, 2, 0, &ws, NULL));
+  intervade_secondary around[2];
+  memset(around, 0, sizeof around);
+  around[0].kind = INTERVADE_SECONDARY_SPHERE; /* the pillar, straight ahead */
+  around[0].radius = 0.3;
+  around[0].data.sphere.center = v3(1.2, 0, 0);
+  around[1].kind = INTERVADE_SECONDARY_RANDOM;
+  around[1].radius = 0.3;
+  around[1].data.random.state = exact(v3(-1.0, 2.5, 0), 1.0, 0.0);
+  around[1].data.random.limits = ground_limits();
+  around[1].data.random.dt = 0.125;
+  const intervade_agent robot = heading_x();
+  const intervade_config config = short_horizon();
+  const intervade_command preferred = {2.0, 0.0, 0.0};
+
+  intervade_decision alone, d;
+  reenter_t r;
+  memset(&r, 0, sizeof r);
+  r.ws = ws;
+  MUST(intervade_decide_with_cost(&robot, &preferred, around, 2, &config, ws, fast_ahead, &r, &alone, NULL));
+  const char *what[3] = {"", "re-entrant (from the cost callback)", "from another thread during the call"};
+  for (int mode = 1; mode <= 2; mode++) {
+    memset(&r, 0, sizeof r);
+    r.ws = ws;
+    r.mode = mode;
+    r.inner = INTERVADE_STATUS_OK;
+    MUST(intervade_decide_with_cost(&robot, &preferred, around, 2, &config, ws, fast_ahead, &r, &d, NULL));
+    printf("# %s: %s on %s\n", what[mode], intervade_status_name(r.inner), r.field);
+    CHECK(r.calls > 0 && r.inner == INTERVADE_STATUS_BUSY && strcmp(r.field, "workspace") == 0,
+          mode == 1 ? "a re-entrant intervade_decide on the workspace in use is BUSY on workspace"
+                    : "another thread's intervade_decide on the workspace in use is BUSY on workspace");
+    CHECK(memcmp(&d.command, &alone.command, sizeof d.command) == 0 && d.proved_free == alone.proved_free &&
+              d.tests == alone.tests,
+          "the call in progress decides as it does alone");
+    int all_free = d.proved_free;
+    intervade_command_box chosen = {pt(d.command.speed), pt(d.command.yaw), pt(d.command.pitch)};
+    for (int j = 0; j < 2; j++) {
+      intervade_inclusion t;
+      MUST(intervade_test_box_secondary(&robot, &chosen, &around[j], &config, &t, NULL));
+      all_free &= t == INTERVADE_INCLUSION_FREE;
+    }
+    CHECK(all_free, "its proof holds: the command passes the interval test against every secondary");
+  }
+  intervade_secondary_result res;
+  CHECK(intervade_workspace_result(ws, 0, &res, NULL) == INTERVADE_STATUS_OK, "the workspace is free again");
+}
+
+/* Bytes a memset or an uninitialised struct leaves are rejected on a named field, never
+ * crash; and counts beyond their bound name the field, the bound and the value. */
+static void raw_bytes_and_bounds(void) {
+  static _Alignas(INTERVADE_WORKSPACE_ALIGN) unsigned char memory[INTERVADE_WORKSPACE_SIZE(1, 4)];
+  intervade_workspace *ws = NULL;
+  MUST(intervade_workspace_init(memory, sizeof memory, 1, 4, &ws, NULL));
+  const intervade_agent robot = heading_x();
+  const intervade_command preferred = {1.0, 0.0, 0.0};
+  intervade_decision d;
+  intervade_error err;
+
+  intervade_config config = short_horizon();
+  config.refine = 2;
+  intervade_status s = intervade_decide(&robot, &preferred, NULL, 0, &config, ws, &d, &err);
+  printf("# refine = 2: %s on %s: %s\n", intervade_status_name(s), err.field, err.reason);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.refine") == 0,
+        "a refine of 2 is INVALID_ARGUMENT on config.refine");
+  const unsigned char patterns[4] = {0x00, 0x01, 0x02, 0xFF};
+  int named = 1;
+  for (int k = 0; k < 4; k++) {
+    memset(&config, patterns[k], sizeof config);
+    s = intervade_decide(&robot, &preferred, NULL, 0, &config, ws, &d, &err);
+    printf("# config of bytes 0x%02X: %s on %s: %s\n", patterns[k], intervade_status_name(s), err.field, err.reason);
+    named &= s == INTERVADE_STATUS_INVALID_ARGUMENT && err.field[0] != 0;
+  }
+  CHECK(named, "a config of bytes 0x00, 0x01, 0x02 or 0xFF is rejected on a named field");
+
+  config = short_horizon();
+  config.method = INTERVADE_METHOD_PAVING;
+  config.paving_max_boxes = 1000000000;
+  s = intervade_decide(&robot, &preferred, NULL, 0, &config, ws, &d, &err);
+  printf("# %s on %s: %s\n", intervade_status_name(s), err.field, err.reason);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.paving_max_boxes") == 0 &&
+            strstr(err.reason, "1048576") != NULL && strstr(err.reason, "1000000000") != NULL,
+        "a paving budget of 10^9 boxes names config.paving_max_boxes, the bound and the value");
+  CHECK(intervade_workspace_size(INTERVADE_MAX_SECONDARIES + 1, 0) == 0, "no workspace beyond INTERVADE_MAX_SECONDARIES");
+  s = intervade_workspace_init(memory, sizeof memory, 1, (size_t)INTERVADE_MAX_BOXES + 1, &ws, &err);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "max_boxes") == 0,
+        "a workspace beyond INTERVADE_MAX_BOXES is refused on max_boxes");
+}
+
 int main(void) {
   printf("# intervade %s\n", intervade_version());
   table1();
   decision_loop();
   bad_inputs();
   continuation_and_refine();
+  one_call_at_a_time();
+  raw_bytes_and_bounds();
   printf("# %d checks passed\n", checks);
   return 0;
 }

@@ -128,7 +128,7 @@ void crossing() {
 
   intervade_config config_a{};
   must(intervade_config_default(&config_a, &e), e, "config");
-  check(config_a.continuation == INTERVADE_CONTINUATION_HOLD && config_a.refine,
+  check(config_a.continuation == INTERVADE_CONTINUATION_HOLD && config_a.refine == 1,
         "default config: continuation hold, refinement on");
   config_a.horizon = 0.5;
   config_a.method = INTERVADE_METHOD_PAVING;
@@ -138,7 +138,7 @@ void crossing() {
   // refinement A takes other proved-free commands, and this scene then leaves B waiting in
   // the fallback where the random intruder drifts into it: nothing is provable that close
   // to a random mover, and the fallback carries no proof.
-  config_a.refine = false;
+  config_a.refine = 0;
   intervade_config config_b = config_a;
   config_b.method = INTERVADE_METHOD_BISECT;
   const double dt = config_a.dt;

@@ -5,6 +5,7 @@
 use super::error::Fail;
 use crate::config::{continuation_code, fallback_code};
 use crate::error::intervade_error;
+use crate::limits::{INTERVADE_MAX_BOXES, INTERVADE_MAX_ROUNDS, INTERVADE_MAX_SECONDARIES};
 use crate::status::intervade_status;
 use intervade_core::{Continuation, Fallback, Strategy};
 use intervade_swarm::{
@@ -62,7 +63,7 @@ pub struct intervade_swarm_interval_params {
     pub steps: [usize; 3],
     /// Paving: smallest box width relative to the admissible box.
     pub eps: f64,
-    /// Paving: most boxes tested.
+    /// Paving: most boxes tested, `1..=INTERVADE_MAX_BOXES`.
     pub max_boxes: usize,
     /// Seed and bisect: candidates per dimension over the admissible box, 1..=16.
     pub grid: usize,
@@ -100,7 +101,7 @@ pub struct intervade_swarm_potential_params {
 pub struct intervade_swarm_orca_params {
     /// Time horizon (s) of the velocity obstacles, `> 0`.
     pub time_horizon: f64,
-    /// Nearest neighbours taken into account, `>= 1`.
+    /// Nearest neighbours taken into account, `1..=INTERVADE_MAX_SECONDARIES`.
     pub max_neighbours: usize,
     /// Half-side (m/s) of the seeded perturbation of the preferred velocity; 0: none.
     pub perturbation: f64,
@@ -129,11 +130,12 @@ pub struct intervade_swarm_config {
     pub orca: intervade_swarm_orca_params,
     /// Seed of the priorities and of ORCA's perturbation.
     pub seed: u64,
-    /// Cap on the priority rounds per decision, `>= 1`.
+    /// Cap on the priority rounds per decision, `1..=INTERVADE_MAX_ROUNDS`.
     pub max_rounds: usize,
     /// An `intervade_undecided` value.
     pub undecided: i32,
-    /// Most movers given to one decision (the nearest are kept), `>= 1`.
+    /// Most movers given to one decision (the nearest are kept),
+    /// `1..=INTERVADE_MAX_SECONDARIES`.
     pub max_neighbours: usize,
     /// Movers this close (m) are seen even beyond the interaction range.
     pub sensing_range: f64,
@@ -169,6 +171,15 @@ fn decode<T: Copy>(field: &str, code: i32, what: &str, values: &[(i32, T)]) -> R
         .find(|(c, _)| *c == code)
         .map(|(_, v)| *v)
         .ok_or_else(|| Fail::invalid(field, format!("{code} is not an {what} value")))
+}
+
+/// `Ok(())` if the count `value` of `field` is at most `bound` (the ABI constant `name`),
+/// else an error naming the field, the bound and the value.
+pub(crate) fn at_most(field: &str, value: usize, bound: usize, name: &str) -> Result<(), Fail> {
+    if value <= bound {
+        return Ok(());
+    }
+    Err(Fail::invalid(field, format!("must be at most {bound} ({name}), not {value}")))
 }
 
 /// A C flag that must be 0 or 1.
@@ -326,6 +337,17 @@ impl intervade_swarm_config {
                 (intervade_undecided::INTERVADE_UNDECIDED_RANDOM as i32, UndecidedModel::Random),
             ],
         )?;
+        // The counts, before anything is sized from them (a paving decision allocates
+        // `max_boxes` boxes twice).
+        at_most("config.interval.max_boxes", p.max_boxes, INTERVADE_MAX_BOXES, "INTERVADE_MAX_BOXES")?;
+        at_most("config.max_neighbours", self.max_neighbours, INTERVADE_MAX_SECONDARIES, "INTERVADE_MAX_SECONDARIES")?;
+        at_most(
+            "config.orca.max_neighbours",
+            self.orca.max_neighbours,
+            INTERVADE_MAX_SECONDARIES,
+            "INTERVADE_MAX_SECONDARIES",
+        )?;
+        at_most("config.max_rounds", self.max_rounds, INTERVADE_MAX_ROUNDS, "INTERVADE_MAX_ROUNDS")?;
         let config = SwarmConfig {
             dt: self.dt,
             horizon: self.horizon,
@@ -425,6 +447,39 @@ mod tests {
         for (c, field) in cases {
             let e = c.to_rust().unwrap_err();
             assert_eq!((e.status, e.field.as_str()), (intervade_status::INTERVADE_STATUS_INVALID_ARGUMENT, field));
+        }
+    }
+
+    #[test]
+    fn counts_beyond_their_bound_name_field_bound_and_value() {
+        let d = intervade_swarm_config::from_rust(&SwarmConfig::default());
+        let huge = 1_000_000_000;
+        let cases: [(intervade_swarm_config, &str, usize); 4] = [
+            (
+                intervade_swarm_config {
+                    method: intervade_swarm_method::INTERVADE_SWARM_METHOD_PAVING as i32,
+                    interval: intervade_swarm_interval_params { max_boxes: huge, ..d.interval },
+                    ..d
+                },
+                "config.interval.max_boxes",
+                INTERVADE_MAX_BOXES,
+            ),
+            (intervade_swarm_config { max_neighbours: huge, ..d }, "config.max_neighbours", INTERVADE_MAX_SECONDARIES),
+            (
+                intervade_swarm_config { orca: intervade_swarm_orca_params { max_neighbours: huge, ..d.orca }, ..d },
+                "config.orca.max_neighbours",
+                INTERVADE_MAX_SECONDARIES,
+            ),
+            (intervade_swarm_config { max_rounds: huge, ..d }, "config.max_rounds", INTERVADE_MAX_ROUNDS),
+        ];
+        for (c, field, bound) in cases {
+            let e = c.to_rust().unwrap_err();
+            assert_eq!((e.status, e.field.as_str()), (intervade_status::INTERVADE_STATUS_INVALID_ARGUMENT, field));
+            assert!(
+                e.reason.contains(&format!("at most {bound}")) && e.reason.ends_with(&format!("not {huge}")),
+                "{}",
+                e.reason
+            );
         }
     }
 }

@@ -2,9 +2,8 @@
 //! the rest of the ABI, with field paths built at run time (`agents[3].radius`,
 //! `messages[1].state.time`), since the swarm names its agents by id.
 
-use crate::error::{intervade_error, Failure};
+use crate::error::{intervade_error, Failure, Text, INTERVADE_ERROR_FIELD_LEN, INTERVADE_ERROR_REASON_LEN};
 use crate::status::intervade_status;
-use core::ffi::c_char;
 use intervade_swarm::SwarmError;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -62,7 +61,13 @@ impl From<Failure> for Fail {
             field.push('.');
         }
         field.push_str(f.field);
-        Self::new(f.status, field, f.reason)
+        let reason = match f.numbers {
+            None => f.reason.to_string(),
+            Some((bound, value)) => {
+                f.reason.replace("{bound}", &bound.to_string()).replace("{value}", &value.to_string())
+            }
+        };
+        Self::new(f.status, field, reason)
     }
 }
 
@@ -79,43 +84,30 @@ pub(crate) fn core(prefix: &str, e: intervade_core::Error) -> Fail {
     Fail::invalid(e.field, e.reason).under(prefix)
 }
 
-/// Writes `s` into the fixed buffer, NUL-terminated, cut at a character boundary to fit.
-fn write_text(buf: &mut [c_char], s: &str) {
-    let room = buf.len().saturating_sub(1);
-    let mut end = s.len().min(room);
-    while !s.is_char_boundary(end) {
-        end -= 1;
-    }
-    for (dst, &b) in buf.iter_mut().zip(&s.as_bytes()[..end]) {
-        *dst = b as c_char;
-    }
-    if let Some(nul) = buf.get_mut(end) {
-        *nul = 0;
-    }
-}
-
 /// Writes the outcome into `*error` if it is usable (non-NULL, aligned).
 fn report(error: *mut intervade_error, outcome: &Result<(), Fail>) {
     if error.is_null() || !error.is_aligned() {
         return;
     }
-    // SAFETY: non-NULL and aligned (checked), writable by the API contract; every field is
-    // plain data, so overwriting in place is valid whatever it held.
-    let error = unsafe { &mut *error };
-    let written = catch_unwind(AssertUnwindSafe(|| match outcome {
-        Ok(()) => {
-            error.status = intervade_status::INTERVADE_STATUS_OK;
-            error.field[0] = 0;
-            error.reason[0] = 0;
-        }
-        Err(f) => {
-            error.status = f.status;
-            write_text(&mut error.field, &f.field);
-            write_text(&mut error.reason, &f.reason);
+    // SAFETY: non-NULL and aligned (checked), writable by the API contract. Its old contents
+    // (maybe uninitialised, maybe not a valid `intervade_status`) are never read nor
+    // referenced: only written, through raw pointers.
+    let written = catch_unwind(AssertUnwindSafe(|| unsafe {
+        let status = core::ptr::addr_of_mut!((*error).status);
+        let mut field = Text::new(core::ptr::addr_of_mut!((*error).field).cast(), INTERVADE_ERROR_FIELD_LEN);
+        let mut reason = Text::new(core::ptr::addr_of_mut!((*error).reason).cast(), INTERVADE_ERROR_REASON_LEN);
+        match outcome {
+            Ok(()) => status.write(intervade_status::INTERVADE_STATUS_OK),
+            Err(f) => {
+                status.write(f.status);
+                field.push(&f.field);
+                reason.push(&f.reason);
+            }
         }
     }));
     if written.is_err() {
-        error.status = intervade_status::INTERVADE_STATUS_PANIC;
+        // SAFETY: as above.
+        unsafe { core::ptr::addr_of_mut!((*error).status).write(intervade_status::INTERVADE_STATUS_PANIC) };
     }
 }
 
@@ -158,15 +150,17 @@ mod tests {
 
     #[test]
     fn long_text_is_cut_and_terminated() {
+        use core::ffi::c_char;
         let mut buf = [1 as c_char; 8];
-        write_text(&mut buf, "agents[12345].radius");
+        // SAFETY: 8 writable bytes.
+        unsafe { Text::new(buf.as_mut_ptr(), 8) }.push("agents[12345].radius");
         assert_eq!(buf[7], 0);
         // SAFETY: NUL-terminated above.
         let s = unsafe { core::ffi::CStr::from_ptr(buf.as_ptr()) };
         assert_eq!(s.to_str().unwrap(), "agents[");
         let mut buf = [1 as c_char; 4];
-        write_text(&mut buf, "aé"); // 'é' is 2 bytes: "aé" fits in 3 + NUL
-        write_text(&mut buf[..3], "aé"); // only "a" fits before the NUL
+        // SAFETY: 3 of the 4 bytes: only "a" fits before the NUL ('é' is 2 bytes).
+        unsafe { Text::new(buf.as_mut_ptr(), 3) }.push("aé");
         assert_eq!((buf[0], buf[1]), (b'a' as c_char, 0));
     }
 

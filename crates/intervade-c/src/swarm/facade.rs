@@ -7,6 +7,7 @@ use super::error::{guard, guard_new, Fail};
 use super::handles::{self, Handle};
 use super::state::{intervade_measured, intervade_target};
 use crate::error::intervade_error;
+use crate::limits::INTERVADE_MAX_WAYPOINTS;
 use crate::model::{intervade_ibox3, intervade_limits, intervade_vec3};
 use crate::secondary::intervade_waypoint;
 use crate::status::intervade_status;
@@ -137,7 +138,8 @@ pub extern "C" fn intervade_swarm_add_constant_velocity_mover(
 
 /// Adds a non-cooperative mover along straight segments between `len` timed waypoints
 /// (`t` on the swarm's clock, strictly increasing; still before the first and after the
-/// last), followed within `tolerance` (m); its id in `*id_out`. The array is copied.
+/// last), followed within `tolerance` (m); its id in `*id_out`. The array is copied;
+/// `len <= INTERVADE_MAX_WAYPOINTS`.
 #[no_mangle]
 pub extern "C" fn intervade_swarm_add_waypoints_mover(
     swarm: *mut intervade_swarm,
@@ -149,6 +151,7 @@ pub extern "C" fn intervade_swarm_add_waypoints_mover(
     error: *mut intervade_error,
 ) -> intervade_status {
     add(swarm, id_out, error, |s| {
+        super::config::at_most("len", len, INTERVADE_MAX_WAYPOINTS, "INTERVADE_MAX_WAYPOINTS")?;
         let points = crate::ptr::slice(points, len, "points")?
             .iter()
             .map(|w| TimedPoint { t: w.t, position: w.position.into() })

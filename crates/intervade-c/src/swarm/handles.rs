@@ -4,9 +4,9 @@
 //! - a tag, so a pointer to something else (or to a freed handle whose memory was not
 //!   reused yet) is reported instead of used: best effort, not a guarantee;
 //! - a busy flag, taken (atomically) for the length of every call: a second call on the same
-//!   handle while one runs, e.g. from another thread, fails with
-//!   `INTERVADE_STATUS_INVALID_ARGUMENT` naming the handle instead of racing on it. A handle
-//!   is `Send` (it may move between threads), not shareable concurrently;
+//!   handle while one runs, e.g. from another thread, fails with `INTERVADE_STATUS_BUSY`
+//!   naming the handle instead of racing on it. A handle is `Send` (it may move between
+//!   threads), not shareable concurrently;
 //! - a poison flag, set when a call panicked: the handle's state may be half-updated, so
 //!   every later call fails with `INTERVADE_STATUS_PANIC`; only freeing it is allowed.
 
@@ -74,7 +74,8 @@ pub(crate) fn with<T, R>(
     // handle do not alias mutably.
     let h = unsafe { &*p };
     if h.busy.compare_exchange(false, true, Ordering::Acquire, Ordering::Relaxed).is_err() {
-        return Err(Fail::invalid(
+        return Err(Fail::new(
+            intervade_status::INTERVADE_STATUS_BUSY,
             name,
             "is in use by another call: a handle serves one call at a time (do not share it between threads without a lock)",
         ));
@@ -135,7 +136,7 @@ mod tests {
         let p = make(TAG, 5_i32);
         let inner = with(p, TAG, "h", "thing", |_| with(p, TAG, "h", "thing", |v| Ok(*v)));
         let e = inner.unwrap_err();
-        assert_eq!((e.status, e.field.as_str()), (intervade_status::INTERVADE_STATUS_INVALID_ARGUMENT, "h"));
+        assert_eq!((e.status, e.field.as_str()), (intervade_status::INTERVADE_STATUS_BUSY, "h"));
         assert_eq!(with(p, TAG, "h", "thing", |v| Ok(*v)), Ok(5));
         free(p, TAG);
     }

@@ -3,13 +3,14 @@
 //! the messages it received, the movers it senses and the obstacles it knows, given as
 //! arrays of plain structs (read during the call only).
 
-use super::config::intervade_swarm_config;
+use super::config::{at_most, intervade_swarm_config};
 use super::decision::{against, intervade_agent_decision};
 use super::error::{guard, guard_new, Fail};
 use super::handles::{self, Handle};
 use super::message::intervade_message;
 use super::state::{intervade_measured, intervade_target};
 use crate::error::intervade_error;
+use crate::limits::INTERVADE_MAX_SECONDARIES;
 use crate::model::{intervade_limits, intervade_vec3};
 use crate::status::intervade_status;
 use intervade_core::secondary::Obstacle as Shape;
@@ -153,7 +154,8 @@ pub extern "C" fn intervade_robot_announce(
 /// The ids of the cooperative neighbours of higher priority the robot waits for before
 /// deciding at `now`: within its interaction range, with a message of `now` and no command.
 /// Up to `capacity` ids go to `ids_out` (NULL if `capacity` is 0); their total number to
-/// `*count_out`, also when it exceeds `capacity` (then `INTERVADE_STATUS_CAPACITY`).
+/// `*count_out`, also when it exceeds `capacity` (then `INTERVADE_STATUS_CAPACITY`). Each
+/// array length and `capacity` is at most `INTERVADE_MAX_SECONDARIES`.
 #[no_mangle]
 pub extern "C" fn intervade_robot_waiting_for(
     robot: *const intervade_robot,
@@ -175,6 +177,7 @@ pub extern "C" fn intervade_robot_waiting_for(
         let (messages, movers, obstacles) =
             read_surroundings(messages, messages_len, movers, movers_len, obstacles, obstacles_len)?;
         crate::ptr::check_out(count_out, "count_out")?;
+        at_most("capacity", capacity, INTERVADE_MAX_SECONDARIES, "INTERVADE_MAX_SECONDARIES")?;
         let out = out_slice(ids_out, capacity, "ids_out")?;
         let around = Surroundings { messages: &messages, movers: &movers, obstacles: &obstacles };
         let ids = with(robot, |r| Ok(r.robot.waiting_for(&own, &around, now)?))?;
@@ -288,6 +291,9 @@ fn read_surroundings(
     obstacles: *const intervade_obstacle,
     obstacles_len: usize,
 ) -> Result<Around, Fail> {
+    for (field, len) in [("messages_len", messages_len), ("movers_len", movers_len), ("obstacles_len", obstacles_len)] {
+        at_most(field, len, INTERVADE_MAX_SECONDARIES, "INTERVADE_MAX_SECONDARIES")?;
+    }
     let messages = crate::ptr::slice(messages, messages_len, "messages")?
         .iter()
         .enumerate()

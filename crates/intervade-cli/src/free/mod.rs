@@ -16,7 +16,13 @@ pub fn run(file: &Path, json: bool, figure: Option<&PathBuf>) -> CliResult<()> {
     let report = report::build_report(&shown, &problem, &solved);
     if let Some(out) = figure {
         let title = format!("{shown}: {} decision", report.method);
-        crate::plot::draw_decision(out, &figure::decision_figure(&title, &problem, &solved))?;
+        crate::plot::draw_decision(out, &figure::decision_figure(&title, &problem, &solved)).map_err(|e| {
+            if e.code == crate::cli_error::EXIT_BAD_INPUT {
+                e.in_file(file)
+            } else {
+                e
+            }
+        })?;
     }
     if json {
         let text = serde_json::to_string_pretty(&report).map_err(|e| CliError::failure(e.to_string()))?;

@@ -64,8 +64,10 @@ type CoreRun = (Decision, Vec<SecondaryResult>, Vec<CommandBox>);
 
 fn run_core(p: &Problem, secondaries: &[Secondary<'_>], cost: Option<&dyn Fn(&Command) -> f64>) -> CliResult<CoreRun> {
     let n = secondaries.len();
+    // `max_boxes <= MAX_BOXES` (checked with the config), so this neither wraps nor
+    // allocates more than two buffers of 2^20 + 1 boxes.
     let boxes = match p.config.method {
-        Method::Paving { max_boxes, .. } => max_boxes + 1,
+        Method::Paving { max_boxes, .. } => max_boxes.min(intervade::decide::MAX_BOXES) + 1,
         _ => 0,
     };
     let empty = CommandBox::point(p.preferred);

@@ -11,16 +11,25 @@ pub fn read_json_file<T: DeserializeOwned>(file: &Path) -> CliResult<T> {
     parse_json(&text).map_err(|e| e.in_file(file))
 }
 
-/// Parses `text`; errors carry the field path but no file.
+/// Parses `text`, which must hold one JSON value and nothing else but white space; errors
+/// carry the field path but no file.
 pub fn parse_json<T: DeserializeOwned>(text: &str) -> CliResult<T> {
     let de = &mut serde_json::Deserializer::from_str(text);
-    let value = serde_path_to_error::deserialize(de).map_err(|e| {
+    let value = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let field = e.path().to_string();
         let inner = e.into_inner();
         // A syntax error has no meaningful field (the path ends in `?`).
         let field = if inner.is_syntax() || inner.is_eof() { ".".to_string() } else { field };
         let reason = describe(&inner);
         CliError { file: None, field: Some(field).filter(|f| f != "."), reason, code: crate::cli_error::EXIT_BAD_INPUT }
+    })?;
+    // serde_json stops after the value: whatever follows (a second value, garbage) is an
+    // error, not silently ignored.
+    de.end().map_err(|e| CliError {
+        file: None,
+        field: None,
+        reason: describe(&e),
+        code: crate::cli_error::EXIT_BAD_INPUT,
     })?;
     Ok(value)
 }

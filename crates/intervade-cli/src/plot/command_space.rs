@@ -3,7 +3,7 @@
 use super::colors::{CHOSEN, COLLISION, FREE, PREFERRED, UNKNOWN};
 use super::decision_figure::DecisionFigure;
 use super::font::FAMILY;
-use super::geometry::Bounds;
+use super::geometry::{all_finite, Bounds};
 use intervade::{Command, CommandBox};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -18,16 +18,27 @@ fn point(u: &CommandBox, c: &Command) -> (f64, f64) {
     (u.unwrap_yaw(c.yaw).to_degrees(), c.speed)
 }
 
-/// Draws the panel.
+/// The panel's ranges, or why a figure cannot show them (see [`Bounds::drawable`]).
+pub fn layout(fig: &DecisionFigure) -> Result<Bounds, String> {
+    let u = &fig.admissible;
+    let [a, b] = corners(u);
+    let points = [a, b, point(u, &fig.chosen), point(u, &fig.preferred)];
+    let data = Bounds::EMPTY.with_all(points);
+    let bounds = data.padded(0.08).headroom(0.25).drawable(&data)?;
+    // Free and collision boxes lie in U; the markers are in the bounds.
+    if !all_finite(&points) {
+        return Err(super::NOT_FINITE.into());
+    }
+    Ok(bounds)
+}
+
+/// Draws the panel within `bounds` (from [`layout`]).
 pub fn draw<DB: DrawingBackend>(
     area: &Area<'_, DB>,
     fig: &DecisionFigure,
+    bounds: &Bounds,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let u = &fig.admissible;
-    let [a, b] = corners(u);
-    let bounds =
-        Bounds::EMPTY.with(a.0, a.1).with(b.0, b.1).with_all([point(u, &fig.chosen), point(u, &fig.preferred)]);
-    let bounds = bounds.padded(0.08).headroom(0.25);
     let pitch_note = if u.pitch.hi > u.pitch.lo { " (projection over pitch)" } else { "" };
     let mut chart = ChartBuilder::on(area)
         .caption(format!("command space{pitch_note}"), (FAMILY, 18))

@@ -5,7 +5,7 @@
 
 use super::font::ensure_font;
 use super::{command_space, figure_error, top_view};
-use crate::cli_error::CliResult;
+use crate::cli_error::{CliError, CliResult};
 use intervade::{Command, CommandBox, IBox3, Vec3};
 use plotters::prelude::*;
 use std::path::Path;
@@ -61,17 +61,30 @@ pub struct DecisionFigure {
 /// Width and height of the decision figure (px).
 pub const SIZE: (u32, u32) = (1400, 640);
 
-/// Writes the figure as a PNG to `path`.
+/// Height of the title strip (px).
+const TITLE: u32 = 40;
+
+/// Writes the figure as a PNG to `path`. A figure whose extent is beyond what can be drawn
+/// (coordinates past ±`FIGURE_LIMIT`, e.g. radii or positions near 1e308) is bad input for
+/// `--figure` (exit 2), refused before anything is drawn or written.
 pub fn draw_decision(path: &Path, fig: &DecisionFigure) -> CliResult<()> {
+    let refuse = |panel: &str, why: String| {
+        let path = path.display();
+        CliError::usage("--figure", format!("cannot draw {path} ({panel}): {why}; the decision does not depend on it"))
+    };
+    let left_bounds = command_space::layout(fig).map_err(|why| refuse("command space", why))?;
+    let right_size = (SIZE.0 - SIZE.0 / 2, SIZE.1 - TITLE);
+    let right_layout = top_view::layout(right_size, fig).map_err(|why| refuse("top view", why))?;
     ensure_font();
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     let err = |e| figure_error(path, e);
     root.fill(&WHITE).map_err(err)?;
-    let (title, body) = root.split_vertically(40);
+    let (title, body) = root.split_vertically(TITLE);
     title.titled(&fig.title, (super::font::FAMILY, 22)).map_err(err)?;
     let (left, right) = body.split_horizontally(SIZE.0 / 2);
-    command_space::draw(&left, fig).map_err(err)?;
-    top_view::draw(&right, fig).map_err(err)?;
+    debug_assert_eq!(right.dim_in_pixel(), right_size);
+    command_space::draw(&left, fig, &left_bounds).map_err(err)?;
+    top_view::draw(&right, fig, &right_layout).map_err(err)?;
     root.present().map_err(err)?;
     Ok(())
 }

@@ -1,5 +1,7 @@
 //! Plane shapes for the figures: bounds, annular sectors and circles as polygons.
 
+use crate::cli_error::number;
+
 /// An axis-aligned rectangle in plot coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bounds {
@@ -71,6 +73,87 @@ impl Bounds {
     }
 }
 
+/// Largest |coordinate| a figure draws (m, m/s or degrees, whatever its axes show).
+///
+/// plotters needs finite, moderate ranges: its axis key points and labels loop or panic on
+/// ranges near `f64::MAX` or with a NaN end, and its rasteriser walks every pixel of a
+/// segment. A figure whose extent reaches beyond this bound is refused with an error
+/// (exit 2); the decision or run it illustrates is unaffected.
+pub const FIGURE_LIMIT: f64 = 1e9;
+
+/// Narrowest side of a drawable extent, relative to its largest |coordinate| (and absolute
+/// near 0): a side narrower is widened around its centre (which only shows more), so that
+/// it spans millions of ulps of its coordinates and the axes' ticks stay distinct.
+const MIN_RELATIVE_SPAN: f64 = 1e-9;
+
+impl Bounds {
+    /// These bounds (padded from `data`, the extent of what is drawn) as a chart's ranges,
+    /// if a figure can show them: finite, within ±[`FIGURE_LIMIT`], each side at least
+    /// [`MIN_RELATIVE_SPAN`] of its magnitude wide (widened if narrower); else why not, for
+    /// an error message.
+    pub fn drawable(self, data: &Bounds) -> Result<Bounds, String> {
+        let corners = [self.x0, self.x1, self.y0, self.y1];
+        let within = corners.iter().all(|c| c.is_finite() && c.abs() <= FIGURE_LIMIT);
+        if !within || self.x0 > self.x1 || self.y0 > self.y1 {
+            let range = |lo: f64, hi: f64| {
+                if lo <= hi {
+                    format!("[{}, {}]", number(lo), number(hi))
+                } else {
+                    "[]".to_string()
+                }
+            };
+            return Err(format!(
+                "what it shows spans x {} by y {}, beyond ±1e9 once framed (a figure draws coordinates within ±1e9 only)",
+                range(data.x0, data.x1),
+                range(data.y0, data.y1)
+            ));
+        }
+        let widen = |lo: f64, hi: f64| {
+            let least = MIN_RELATIVE_SPAN * lo.abs().max(hi.abs()).max(1.0);
+            if hi - lo >= least {
+                (lo, hi)
+            } else {
+                let c = 0.5 * (lo + hi);
+                (c - 0.5 * least, c + 0.5 * least)
+            }
+        };
+        let (x0, x1) = widen(self.x0, self.x1);
+        let (y0, y1) = widen(self.y0, self.y1);
+        Ok(Bounds { x0, x1, y0, y1 })
+    }
+
+    /// Whether `(x, y)` lies inside.
+    pub fn contains(&self, (x, y): (f64, f64)) -> bool {
+        x >= self.x0 && x <= self.x1 && y >= self.y0 && y <= self.y1
+    }
+}
+
+/// Whether every point is finite (a figure draws no NaN or infinite coordinate).
+pub fn all_finite<'a>(pts: impl IntoIterator<Item = &'a (f64, f64)>) -> bool {
+    pts.into_iter().all(|p| p.0.is_finite() && p.1.is_finite())
+}
+
+/// The part of the segment `p + t·v`, `t in [0, t_end]`, inside `b` (Liang–Barsky), or
+/// `None` when it misses `b`: a line may head far out of view (a preferred velocity beyond
+/// the admissible box) but is drawn only where it is seen.
+pub fn clip_segment(p: (f64, f64), v: (f64, f64), t_end: f64, b: &Bounds) -> Option<[(f64, f64); 2]> {
+    let (mut t0, mut t1) = (0.0f64, t_end);
+    for (q, d, lo, hi) in [(p.0, v.0, b.x0, b.x1), (p.1, v.1, b.y0, b.y1)] {
+        if d == 0.0 {
+            if q < lo || q > hi {
+                return None;
+            }
+            continue;
+        }
+        let (a, c) = ((lo - q) / d, (hi - q) / d);
+        let (enter, leave) = if a <= c { (a, c) } else { (c, a) };
+        t0 = t0.max(enter);
+        t1 = t1.min(leave);
+    }
+    let at = |t: f64| (p.0 + v.0 * t, p.1 + v.1 * t);
+    (t0 <= t1 && t0.is_finite() && t1.is_finite()).then(|| [at(t0), at(t1)])
+}
+
 /// Outline of `{c + r (cos a, sin a) : r in [r0, r1], a in [a0, a1]}` (an annular sector,
 /// or a disc sector when `r0 = 0`), `n` points per arc.
 pub fn annular_sector(c: (f64, f64), r: (f64, f64), a: (f64, f64), n: usize) -> Vec<(f64, f64)> {
@@ -111,6 +194,54 @@ mod tests {
         let a = b.with_aspect(1.0);
         assert!(((a.x1 - a.x0) - (a.y1 - a.y0)).abs() < 1e-12);
         assert_eq!(Bounds::EMPTY.padded(0.1), Bounds { x0: -1.0, x1: 1.0, y0: -1.0, y1: 1.0 });
+    }
+
+    /// Every extent `drawable` accepts is drawn by plotters (axes, ticks, labels) without
+    /// a panic and quickly; the others are refused with a reason.
+    #[test]
+    fn drawable_extents_draw_and_the_others_are_refused() {
+        use plotters::prelude::*;
+        super::super::font::ensure_font();
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut drawn = 0;
+            for centre in [0.0, 1e-300, -1e-9, 1.0, -3e5, 1e6, 9.9e8, -1e9, 1e9, 1e10, 1.7e308] {
+                for span in [0.0, 5e-324, 1e-300, 1e-12, 1e-6, 1.0, 1e3, 1e9, 2e9, f64::INFINITY] {
+                    let data = Bounds::EMPTY.with(centre, -centre).with(centre + span, span - centre);
+                    match data.padded(0.05).drawable(&data) {
+                        Ok(b) => {
+                            assert!(b.x1 > b.x0 && b.y1 > b.y0, "{b:?}");
+                            let mut buf = vec![0u8; 300 * 200 * 3];
+                            let root = BitMapBackend::with_buffer(&mut buf, (300, 200)).into_drawing_area();
+                            let mut chart = ChartBuilder::on(&root)
+                                .x_label_area_size(20)
+                                .y_label_area_size(20)
+                                .build_cartesian_2d(b.x0..b.x1, b.y0..b.y1)
+                                .unwrap_or_else(|e| panic!("{b:?}: {e}"));
+                            chart
+                                .configure_mesh()
+                                .label_style((super::super::font::FAMILY, 10))
+                                .draw()
+                                .unwrap_or_else(|e| panic!("{b:?}: {e}"));
+                            drawn += 1;
+                        }
+                        Err(why) => assert!(why.contains("1e9"), "{why}"),
+                    }
+                }
+            }
+            let _ = tx.send(drawn);
+        });
+        let drawn = rx.recv_timeout(std::time::Duration::from_secs(60)).expect("drawing hung or panicked");
+        assert!(drawn > 40, "{drawn} drawn");
+    }
+
+    #[test]
+    fn segments_are_clipped_to_the_view() {
+        let b = Bounds { x0: -1.0, x1: 1.0, y0: -1.0, y1: 1.0 };
+        assert_eq!(clip_segment((0.0, 0.0), (1e300, 0.0), 1.0, &b), Some([(0.0, 0.0), (1.0, 0.0)]));
+        assert_eq!(clip_segment((0.0, 0.5), (0.0, 0.25), 1.0, &b), Some([(0.0, 0.5), (0.0, 0.75)]));
+        assert_eq!(clip_segment((2.0, 0.0), (1.0, 0.0), 1.0, &b), None);
+        assert_eq!(clip_segment((0.0, 0.0), (0.0, 0.0), 1.0, &b), Some([(0.0, 0.0), (0.0, 0.0)]));
     }
 
     #[test]

@@ -20,3 +20,11 @@ use std::path::Path;
 pub(crate) fn figure_error(path: &Path, e: impl core::fmt::Display) -> CliError {
     CliError::failure(format!("figure {}: {e}", path.display()))
 }
+
+/// A figure refused for its extent (bad input, exit 2): `why` it cannot be drawn.
+pub(crate) fn refused(path: &Path, why: &str) -> CliError {
+    CliError::input(path, "", format!("cannot draw this figure: {why}; the other outputs do not depend on it"))
+}
+
+/// Why a figure with a NaN or infinite coordinate is refused.
+pub(crate) const NOT_FINITE: &str = "a point has a coordinate beyond the float range";

@@ -1,9 +1,9 @@
 //! Agents' paths, seen from above (x, y) or from the side (x, z), with the obstacles.
 
 use super::colors::{series, UNKNOWN};
-use super::figure_error;
 use super::font::{ensure_font, FAMILY};
-use super::geometry::{circle, Bounds};
+use super::geometry::{all_finite, circle, Bounds};
+use super::{figure_error, refused, NOT_FINITE};
 use crate::cli_error::CliResult;
 use plotters::prelude::*;
 use std::path::Path;
@@ -77,20 +77,24 @@ fn obstacle_points(view: PathsView, o: &ObstacleShape) -> Vec<(f64, f64)> {
 }
 
 /// Writes one PNG: a line per agent, a dot at its start, a cross at its end.
+///
+/// Paths or obstacles beyond what a figure can show (coordinates past ±`FIGURE_LIMIT`, or
+/// not finite) are refused as bad input (exit 2) before the file is written.
 pub fn draw_paths(file: &Path, title: &str, view: PathsView, data: &PathsData) -> CliResult<()> {
+    let moving = data.cooperative.iter().chain(&data.others);
+    let projected: Vec<(f64, f64)> = moving.clone().flatten().map(|&p| view.project(p)).collect();
+    let shapes: Vec<(f64, f64)> = data.obstacles.iter().flat_map(|o| obstacle_points(view, o)).collect();
+    let extent = Bounds::EMPTY.with_all(projected.iter().copied()).with_all(shapes.iter().copied());
+    let b = extent
+        .padded(0.05)
+        .with_aspect(1.0)
+        .drawable(&extent)
+        .and_then(|b| if all_finite(&projected) && all_finite(&shapes) { Ok(b) } else { Err(NOT_FINITE.into()) })
+        .map_err(|why| refused(file, &why))?;
     ensure_font();
     let err = |e| figure_error(file, e);
     let root = BitMapBackend::new(file, (900, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
-    let moving = data.cooperative.iter().chain(&data.others);
-    let mut bounds = moving.clone().flatten().fold(Bounds::EMPTY, |b, &p| {
-        let (x, y) = view.project(p);
-        b.with(x, y)
-    });
-    for o in &data.obstacles {
-        bounds = bounds.with_all(obstacle_points(view, o));
-    }
-    let b = bounds.padded(0.05).with_aspect(1.0);
     let (x_desc, y_desc) = view.axes();
     let mut chart = ChartBuilder::on(&root)
         .caption(title, (FAMILY, 20))

@@ -1,9 +1,9 @@
 //! Line charts of per-step series (minimum separation, decision time).
 
 use super::colors::series;
-use super::figure_error;
 use super::font::{ensure_font, FAMILY};
 use super::geometry::Bounds;
+use super::{figure_error, refused};
 use crate::cli_error::CliResult;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
@@ -34,11 +34,10 @@ pub struct SeriesFigure {
 }
 
 /// Writes the chart as a PNG to `file`.
+///
+/// Values beyond what a figure can show (past ±`FIGURE_LIMIT`; non-finite ones are gaps)
+/// are refused as bad input (exit 2) before the file is written.
 pub fn draw_series(file: &Path, fig: &SeriesFigure) -> CliResult<()> {
-    ensure_font();
-    let err = |e| figure_error(file, e);
-    let root = BitMapBackend::new(file, (1000, 560)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
     let mut bounds = Bounds::EMPTY.with_all(fig.series.iter().flat_map(|s| s.points.iter().copied()));
     if let Some((y, _)) = fig.reference {
         bounds = bounds.with(bounds.x0.min(0.0), y);
@@ -47,7 +46,11 @@ pub fn draw_series(file: &Path, fig: &SeriesFigure) -> CliResult<()> {
     if bounds.y0 > 0.0 && bounds.y0 < 0.5 * bounds.y1 {
         bounds.y0 = 0.0;
     }
-    let b = bounds.padded(0.04);
+    let b = bounds.padded(0.04).drawable(&bounds).map_err(|why| refused(file, &why))?;
+    ensure_font();
+    let err = |e| figure_error(file, e);
+    let root = BitMapBackend::new(file, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
         .caption(&fig.title, (FAMILY, 20))
         .margin(15)

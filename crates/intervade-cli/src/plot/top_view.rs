@@ -3,7 +3,7 @@
 use super::colors::{CHOSEN, COLLISION, PREFERRED, PRIMARY, REACH};
 use super::decision_figure::DecisionFigure;
 use super::font::FAMILY;
-use super::geometry::{annular_sector, circle, Bounds};
+use super::geometry::{all_finite, annular_sector, circle, clip_segment, Bounds};
 use intervade::{CommandBox, IBox3};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -20,26 +20,50 @@ fn rect(b: &IBox3, grow: f64) -> [(f64, f64); 2] {
     [(b.x.lo - grow, b.y.lo - grow), (b.x.hi + grow, b.y.hi + grow)]
 }
 
-/// Draws the panel.
-pub fn draw<DB: DrawingBackend>(
-    area: &Area<'_, DB>,
-    fig: &DecisionFigure,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+/// What the panel draws, computed (and checked) before plotters sees any of it.
+pub struct Layout {
+    /// The chart's ranges.
+    pub bounds: Bounds,
+    sector_dt: Vec<(f64, f64)>,
+    sector_h: Vec<(f64, f64)>,
+}
+
+/// The panel's shapes and extent for a drawing area of `size` pixels, or why a figure
+/// cannot show them (see [`Bounds::drawable`]).
+pub fn layout(size: (u32, u32), fig: &DecisionFigure) -> Result<Layout, String> {
     let u = &fig.admissible;
     let p = (fig.position.x, fig.position.y);
     let yaw = (u.yaw.lo, u.yaw.hi);
     let sector_dt = annular_sector(p, horizontal_range(u, fig.dt), yaw, 48);
     let sector_h = annular_sector(p, horizontal_range(u, fig.horizon), yaw, 48);
-    let v = fig.chosen.velocity();
-    let end = |t: f64| (p.0 + v.x * t, p.1 + v.y * t);
-    let mut bounds = Bounds::EMPTY.with_all(sector_h.iter().copied()).with_all(circle(p, fig.radius, 16));
+    let primary = circle(p, fig.radius, 16);
+    let mut bounds = Bounds::EMPTY.with_all(sector_h.iter().copied()).with_all(primary.iter().copied());
+    let mut finite = all_finite(&sector_dt) && all_finite(&sector_h) && all_finite(&primary);
     for s in &fig.secondaries {
         let [a, b] = rect(&s.reach, s.radius);
+        let c = s.now.mid();
+        finite &= all_finite(&[a, b, (c.x, c.y)]) && all_finite(&rect(&s.now, s.radius));
         bounds = bounds.with(a.0, a.1).with(b.0, b.1);
     }
-    let (w, h) = area.dim_in_pixel();
+    let (w, h) = size;
     let aspect = (w.saturating_sub(80)) as f64 / (h.saturating_sub(90)).max(1) as f64;
-    let b = bounds.padded(0.06).headroom(0.35).with_aspect(aspect);
+    let bounds = bounds.padded(0.06).headroom(0.35).with_aspect(aspect).drawable(&bounds)?;
+    if !finite {
+        return Err(super::NOT_FINITE.into());
+    }
+    Ok(Layout { bounds, sector_dt, sector_h })
+}
+
+/// Draws the panel as laid out by [`layout`].
+pub fn draw<DB: DrawingBackend>(
+    area: &Area<'_, DB>,
+    fig: &DecisionFigure,
+    layout: &Layout,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let Layout { bounds: b, sector_dt, sector_h } = layout;
+    let p = (fig.position.x, fig.position.y);
+    let v = fig.chosen.velocity();
+    let end = |t: f64| (p.0 + v.x * t, p.1 + v.y * t);
     let mut chart = ChartBuilder::on(area)
         .caption("sectors in space (top view)", (FAMILY, 18))
         .margin(12)
@@ -100,21 +124,21 @@ pub fn draw<DB: DrawingBackend>(
         .draw_series(core::iter::once(PathElement::new(closed, PRIMARY.stroke_width(1))))?
         .label("primary: ... after H")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], PRIMARY.stroke_width(1)));
+    // Lines are clipped to the view: the preferred velocity may lie far outside U.
     let pv = fig.preferred.velocity();
+    let line = |v: (f64, f64)| clip_segment(p, v, fig.horizon, b).map(Vec::from).unwrap_or_default();
     chart
-        .draw_series(core::iter::once(PathElement::new(
-            vec![p, (p.0 + pv.x * fig.horizon, p.1 + pv.y * fig.horizon)],
-            PREFERRED.stroke_width(2),
-        )))?
+        .draw_series(core::iter::once(PathElement::new(line((pv.x, pv.y)), PREFERRED.stroke_width(2))))?
         .label("preferred over H")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], PREFERRED.stroke_width(2)));
     chart
-        .draw_series(core::iter::once(PathElement::new(vec![p, end(fig.horizon)], CHOSEN.stroke_width(2))))?
+        .draw_series(core::iter::once(PathElement::new(line((v.x, v.y)), CHOSEN.stroke_width(2))))?
         .label("chosen over H (x: after dt)")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], CHOSEN.stroke_width(2)));
-    chart.draw_series(core::iter::once(Cross::new(end(fig.dt), 7, CHOSEN.stroke_width(2))))?;
-    let inside = |x: f64, y: f64| x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
-    if let Some(g) = fig.goal.filter(|g| inside(g.x, g.y)) {
+    if b.contains(end(fig.dt)) {
+        chart.draw_series(core::iter::once(Cross::new(end(fig.dt), 7, CHOSEN.stroke_width(2))))?;
+    }
+    if let Some(g) = fig.goal.filter(|g| b.contains((g.x, g.y))) {
         chart
             .draw_series(core::iter::once(TriangleMarker::new((g.x, g.y), 8, PREFERRED.filled())))?
             .label("goal")

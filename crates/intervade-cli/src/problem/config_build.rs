@@ -4,7 +4,7 @@
 use super::checks::{core_error, non_negative, positive};
 use super::schema::{ConfigInput, MethodKind};
 use crate::cli_error::{CliError, CliResult};
-use intervade::decide::MAX_STEPS_PER_DIM;
+use intervade::decide::{MAX_BOXES, MAX_STEPS_PER_DIM};
 use intervade::inclusion::{TimeBisection, MAX_SLICES};
 use intervade::{Config, Method};
 
@@ -31,7 +31,7 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
             if steps.iter().any(|&n| n > MAX_STEPS_PER_DIM) {
                 return Err(CliError::field(
                     "config.method.steps",
-                    format!("must be at most {MAX_STEPS_PER_DIM} per dimension"),
+                    format!("must be at most {MAX_STEPS_PER_DIM} per dimension, got {steps:?}"),
                 ));
             }
             if m.kind == MethodKind::Seed {
@@ -44,17 +44,23 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
             only("steps", m.steps.is_some())?;
             let eps = positive("config.method.eps", m.eps.unwrap_or(Method::DEFAULT_EPS))?;
             let max_boxes = m.max_boxes.unwrap_or(Method::DEFAULT_MAX_BOXES);
-            if max_boxes == 0 {
-                return Err(CliError::field("config.method.max_boxes", "must be at least 1"));
+            if max_boxes == 0 || max_boxes > MAX_BOXES {
+                return Err(CliError::field(
+                    "config.method.max_boxes",
+                    format!("must be within 1..={MAX_BOXES} (2^20, the core's MAX_BOXES), got {max_boxes}"),
+                ));
             }
             Method::Paving { eps, max_boxes }
         }
     };
     if c.time_slices == 0 || c.time_slices > MAX_SLICES {
-        return Err(CliError::field("config.time_slices", format!("must be within 1..={MAX_SLICES}")));
+        return Err(CliError::field(
+            "config.time_slices",
+            format!("must be within 1..={MAX_SLICES}, got {}", c.time_slices),
+        ));
     }
     if c.grid == 0 || c.grid > 16 {
-        return Err(CliError::field("config.grid", "must be within 1..=16"));
+        return Err(CliError::field("config.grid", format!("must be within 1..=16, got {}", c.grid)));
     }
     let config = Config {
         dt,

@@ -1,6 +1,6 @@
 //! The primary agent and commands as written to the core's [`Agent`] and [`Command`].
 
-use super::checks::{angle, core_error, join, non_negative, pitch};
+use super::checks::{angle, core_error, join, non_negative, pitch, yaw};
 use super::limits_build::build_limits;
 use super::schema::{CommandInput, PrimaryInput};
 use crate::cli_error::CliResult;
@@ -10,7 +10,7 @@ use intervade::{Agent, AgentState, Command, Vec3};
 /// Builds and checks the primary at `path` (`primary`).
 pub fn build_primary(path: &str, p: &PrimaryInput) -> CliResult<Agent> {
     let speed = non_negative(&join(path, "speed"), p.speed)?;
-    let yaw = exact(angle(path, "yaw", p.yaw, p.yaw_deg)?);
+    let yaw = exact(yaw(path, p.yaw, p.yaw_deg)?);
     let pitch_value =
         exact(Some(pitch(&join(path, "pitch"), angle(path, "pitch", p.pitch, p.pitch_deg)?.unwrap_or(0.0.into()))?));
     let radius = non_negative(&join(path, "radius"), p.radius)?;
@@ -27,7 +27,7 @@ pub fn build_primary(path: &str, p: &PrimaryInput) -> CliResult<Agent> {
 /// Builds and checks a command at `path`.
 pub fn build_command(path: &str, c: &CommandInput) -> CliResult<Command> {
     let speed = non_negative(&join(path, "speed"), c.speed)?;
-    let yaw = exact(angle(path, "yaw", c.yaw, c.yaw_deg)?);
+    let yaw = exact(yaw(path, c.yaw, c.yaw_deg)?);
     let pitch_value =
         exact(Some(pitch(&join(path, "pitch"), angle(path, "pitch", c.pitch, c.pitch_deg)?.unwrap_or(0.0.into()))?));
     Command::checked(speed, yaw, pitch_value).map_err(|e| core_error(path, e))

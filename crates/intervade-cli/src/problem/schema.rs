@@ -1,15 +1,27 @@
 //! The JSON problem format of `intervade free` (documented in docs/cli.md).
 //!
-//! Every struct denies unknown fields; angles are radians unless the field name ends in
+//! Every struct denies unknown fields and is read from an object only (never from an array,
+//! by field order: `objects_only!`); angles are radians unless the field name ends in
 //! `_deg`; positions and velocities of secondaries may be intervals per axis.
 
 use super::secondary_schema::SecondaryInput;
+use crate::input::objects_only;
 use intervade::{Continuation, Fallback, Strategy};
 use serde::{Deserialize, Serialize};
 
+// A sequence where one of these is expected is an error, not fields by order.
+objects_only!(
+    ProblemInput: "an object (the problem: primary, goal or preferred, secondaries, config)",
+    PrimaryInput: "an object (the primary: position, speed, yaw, pitch, radius, limits)",
+    LimitsInput: "an object (limits: speed_min, speed_max, accel_max, yaw_rate_max, ...)",
+    CommandInput: "an object (a command: speed, yaw, pitch)",
+    ConfigInput: "an object (settings: dt, horizon, method, ...)",
+    MethodInput: "an object (a method: kind, steps, eps, max_boxes)",
+);
+
 /// One decision problem: the primary, what it wants, who is around, and the settings.
 #[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct ProblemInput {
     /// The agent that decides.
     pub primary: PrimaryInput,
@@ -29,7 +41,7 @@ pub struct ProblemInput {
 
 /// The primary agent: state, body radius, limits.
 #[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct PrimaryInput {
     /// Position (m).
     pub position: [f64; 3],
@@ -55,7 +67,7 @@ pub struct PrimaryInput {
 
 /// Kinematic limits (rates per second).
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct LimitsInput {
     /// Least speed (m/s). Default 0.
     #[serde(default)]
@@ -86,7 +98,7 @@ pub struct LimitsInput {
 
 /// A command `(speed, yaw, pitch)`.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct CommandInput {
     /// Speed (m/s).
     pub speed: f64,
@@ -106,7 +118,7 @@ pub struct CommandInput {
 
 /// Settings of the decision.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(remote = "Self", deny_unknown_fields, default)]
 pub struct ConfigInput {
     /// Step (s). Default 0.125.
     pub dt: f64,
@@ -165,7 +177,7 @@ impl Default for ConfigInput {
 
 /// `{"kind": "seed" | "bisect" | "paving", ...}`.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct MethodInput {
     /// Which method.
     pub kind: MethodKind,

@@ -1,6 +1,6 @@
 //! From a secondary as written to the core's types, checking which fields its type uses.
 
-use super::checks::{angle, core_error, join, non_negative, non_negative_scalar, pitch, positive};
+use super::checks::{angle, core_error, join, non_negative, non_negative_scalar, pitch, positive, yaw};
 use super::limits_build::build_limits;
 use super::primary_build::build_command;
 use super::secondary_schema::{SecondaryInput, SecondaryKind};
@@ -167,7 +167,7 @@ fn build_mover(path: &str, s: &SecondaryInput, dt: f64) -> CliResult<RandomMover
     let kind = s.kind;
     let position = required(path, "position", kind, s.position)?.ibox();
     let speed = non_negative_scalar(&join(path, "speed"), required(path, "speed", kind, s.speed)?)?;
-    let yaw = angle(path, "yaw", s.yaw, s.yaw_deg)?.unwrap_or(Scalar::Exact(0.0));
+    let yaw = yaw(path, s.yaw, s.yaw_deg)?.unwrap_or(Scalar::Exact(0.0));
     let pitch_value = angle(path, "pitch", s.pitch, s.pitch_deg)?.unwrap_or(Scalar::Exact(0.0));
     let pitch_value = pitch(&join(path, "pitch"), pitch_value)?;
     let limits = build_limits(&join(path, "limits"), &required(path, "limits", kind, s.limits)?)?;

@@ -2,8 +2,13 @@
 //! type uses (any other field is rejected by name, see `secondary_build.rs`).
 
 use super::schema::{CommandInput, LimitsInput};
-use crate::input::{Scalar, Vec3Input};
+use crate::input::{objects_only, Scalar, Vec3Input};
 use serde::{Deserialize, Serialize};
+
+objects_only!(
+    SecondaryInput: "an object (a secondary: type, radius and the fields of its type)",
+    WaypointInput: "an object (a waypoint: t, position)",
+);
 
 /// The secondary types of the report (docs/design.md §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
@@ -40,7 +45,7 @@ impl SecondaryKind {
 
 /// One secondary as written in the file.
 #[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct SecondaryInput {
     /// Label in outputs and figures (default `#index`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -104,7 +109,7 @@ pub struct SecondaryInput {
 
 /// One timed waypoint.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
+#[serde(remote = "Self", deny_unknown_fields)]
 pub struct WaypointInput {
     /// Time from now (s).
     pub t: f64,

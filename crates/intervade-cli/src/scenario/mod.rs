@@ -49,13 +49,24 @@ pub fn load(args: &ScenarioArgs) -> CliResult<Scenario> {
         scenario.config.seed = seed;
     }
     if let Some(steps) = args.steps {
-        if steps == 0 {
-            return Err(CliError::usage("--steps", "must be at least 1"));
+        // The bound of a file's `steps` (the trajectories of every step are kept).
+        if steps == 0 || steps > Scenario::MAX_STEPS {
+            return Err(CliError::usage(
+                "--steps",
+                format!(
+                    "must be within 1..={} (the simulator's Scenario::MAX_STEPS), got {steps}",
+                    Scenario::MAX_STEPS
+                ),
+            ));
         }
         scenario.max_steps = steps;
     }
     if let Some(s) = &args.strategy {
         scenario.config.strategy = parse_strategy("--strategy", s)?;
+    }
+    // What loads but deserves a look (agents that start in contact, inside an obstacle).
+    for w in scenario.warnings() {
+        eprintln!("intervade: warning: {w}");
     }
     Ok(scenario)
 }

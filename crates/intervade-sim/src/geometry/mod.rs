@@ -1,20 +1,16 @@
-//! Exact continuous-time distances for collision accounting (docs/design.md §7): two points moving in
-//! straight lines (the core's `min_distance_linear`), and a segment against a box.
+//! Exact continuous-time distances for collision accounting (docs/design.md §7): two points
+//! moving in straight lines, a segment against a point or a sphere, a segment against a box.
+//!
+//! This is the simulator's own geometry, written apart from the core's
+//! (`intervade::model::min_distance_linear`, which the interval methods' proofs rest on), so
+//! that the accounting's "0 guarantee violations" is an independent check: the two are
+//! compared in `tests/accounting_geometry.rs` (10⁵ random cases within a documented
+//! tolerance, and exact constructed cases).
 
+mod closest_approach;
 mod segment_box;
 
-pub use intervade::model::min_distance_linear;
+pub use closest_approach::{
+    moving_points_distance, segment_origin_distance, segment_point_distance, segment_sphere_distance,
+};
 pub use segment_box::{point_box_distance, segment_box_distance};
-
-use intervade::Vec3;
-
-/// Least distance during `[0, dt]` between `p + t·v` and `q + t·w`.
-pub fn moving_points_distance(p: Vec3, v: Vec3, q: Vec3, w: Vec3, dt: f64) -> f64 {
-    min_distance_linear(q - p, w - v, dt)
-}
-
-/// Least distance from the segment `[a, b]` to the point `c`.
-pub fn segment_point_distance(a: Vec3, b: Vec3, c: Vec3) -> f64 {
-    // The point moves from a to b in unit time; the sphere's centre stays at c.
-    min_distance_linear(c - a, a - b, 1.0)
-}

@@ -1,6 +1,8 @@
-//! The TOML schema of a scenario file (every table rejects unknown fields; see
+//! The TOML schema of a scenario file (every table rejects unknown fields, and is read from
+//! a table only, never from an array by field order: `strict.rs`; see
 //! `crates/intervade-sim/docs/scenarios.md`). Values are checked in `validate.rs`.
 
+use super::strict::{optional_table, optional_tables, table, tables};
 use crate::config::SimConfig;
 use serde::Deserialize;
 
@@ -15,21 +17,22 @@ pub(crate) struct ScenarioFile {
     #[serde(default = "default_steps")]
     pub(crate) steps: usize,
     /// `[config]`: the run's settings (`SimConfig`).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table")]
     pub(crate) config: SimConfig,
     /// `[agents]`: body and limits shared by generated and listed agents.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table")]
     pub(crate) agents: Body,
     /// `[layout]`: a generator.
+    #[serde(default, deserialize_with = "optional_table")]
     pub(crate) layout: Option<Layout>,
     /// `[mix]`: which generated agents become random or predictable movers.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "table")]
     pub(crate) mix: Mix,
     /// `[[agent]]`: explicit agents.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "tables")]
     pub(crate) agent: Vec<Entry>,
     /// `[[obstacle]]`: static obstacles.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "tables")]
     pub(crate) obstacle: Vec<ObstacleEntry>,
 }
 
@@ -114,7 +117,9 @@ pub(crate) struct Mix {
     pub(crate) predictable_speed: Option<f64>,
 }
 
-/// One explicit agent.
+/// One explicit agent. Each kind takes its own fields only (`validate.rs`): `cooperative`
+/// position, goal; `random` position; `constant_velocity` position, velocity; `waypoints`
+/// waypoints; `radius` for all, `speed` and `yaw` for the two limited kinds.
 #[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct Entry {
@@ -124,6 +129,7 @@ pub(crate) struct Entry {
     pub(crate) position: Option<[f64; 3]>,
     pub(crate) goal: Option<[f64; 3]>,
     pub(crate) velocity: Option<[f64; 3]>,
+    #[serde(default, deserialize_with = "optional_tables")]
     pub(crate) waypoints: Option<Vec<WaypointEntry>>,
     /// Overrides `agents.radius`.
     pub(crate) radius: Option<f64>,

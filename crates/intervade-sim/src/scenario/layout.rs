@@ -14,6 +14,11 @@ fn need<T: Copy>(v: Option<T>, field: &str) -> Result<T, Problem> {
     v.ok_or_else(|| (format!("layout.{field}"), "is required by this layout kind".to_string()))
 }
 
+/// A count of the layout (`layout.{field}`), at most [`crate::Scenario::MAX_AGENTS`].
+fn count(v: Option<usize>, field: &str) -> Result<usize, Problem> {
+    super::validate::bounded_count(&format!("layout.{field}"), need(v, field)?)
+}
+
 fn positive(x: f64, field: &str) -> Result<f64, Problem> {
     if !x.is_finite() {
         return Err((format!("layout.{field}"), "must be finite (not NaN or infinite)".into()));
@@ -51,11 +56,11 @@ pub(crate) fn generate(l: &Layout, radius: f64, limits: Limits, dt: f64) -> Resu
     match l.kind.as_str() {
         "sphere" => {
             only(l, &["count", "radius"])?;
-            Ok(pairs(fibonacci_sphere(need(l.count, "count")?, positive(need(l.radius, "radius")?, "radius")?)))
+            Ok(pairs(fibonacci_sphere(count(l.count, "count")?, positive(need(l.radius, "radius")?, "radius")?)))
         }
         "circle" => {
             only(l, &["count", "radius"])?;
-            Ok(pairs(circle(need(l.count, "count")?, positive(need(l.radius, "radius")?, "radius")?)))
+            Ok(pairs(circle(count(l.count, "count")?, positive(need(l.radius, "radius")?, "radius")?)))
         }
         "crossing" => {
             only(l, &["count", "flows", "spacing", "radius"])?;
@@ -71,11 +76,22 @@ pub(crate) fn generate(l: &Layout, radius: f64, limits: Limits, dt: f64) -> Resu
                 ));
             }
             let d = positive(need(l.radius, "radius")?, "radius")?;
-            Ok(crossing(need(l.count, "count")?, flows, spacing, d).into_iter().map(coop).collect())
+            let per_flow = count(l.count, "count")?;
+            let total = per_flow * flows; // at most 8·10^6: no overflow
+            if total > crate::Scenario::MAX_AGENTS {
+                return Err((
+                    "layout.count".into(),
+                    format!(
+                        "count × flows must be at most {}, got {per_flow} × {flows} = {total}",
+                        crate::Scenario::MAX_AGENTS
+                    ),
+                ));
+            }
+            Ok(crossing(per_flow, flows, spacing, d).into_iter().map(coop).collect())
         }
         "swarm" => {
             only(l, &["count", "density"])?;
-            let (n, density) = (need(l.count, "count")?, positive(need(l.density, "density")?, "density")?);
+            let (n, density) = (count(l.count, "count")?, positive(need(l.density, "density")?, "density")?);
             let pitch = (1.0 / density).cbrt();
             if pitch <= 2.0 * radius * 1.2 {
                 return Err((
@@ -104,7 +120,7 @@ pub(crate) fn generate(l: &Layout, radius: f64, limits: Limits, dt: f64) -> Resu
 /// of seeded obstacles (spheres, or boxes for `box_fraction` of them) kept off the start and
 /// goal lines.
 fn obstacle_field(l: &Layout, radius: f64, limits: Limits) -> Result<Vec<AgentSpec>, Problem> {
-    let n = need(l.count, "count")?;
+    let n = count(l.count, "count")?;
     let (w, len) = (positive(need(l.width, "width")?, "width")?, positive(need(l.length, "length")?, "length")?);
     let r_obs = positive(need(l.obstacle_radius, "obstacle_radius")?, "obstacle_radius")?;
     let boxes = l.box_fraction.unwrap_or(0.0);
@@ -125,7 +141,8 @@ fn obstacle_field(l: &Layout, radius: f64, limits: Limits) -> Result<Vec<AgentSp
     if keep_off <= 0.0 {
         return Err(("layout.length".into(), "leaves no room for obstacles between start and goal lines".into()));
     }
-    for _ in 0..l.obstacles.unwrap_or(0) {
+    let obstacles = super::validate::bounded_count("layout.obstacles", l.obstacles.unwrap_or(0))?;
+    for _ in 0..obstacles {
         let c = Vec3::new(rng.random_range(-keep_off..=keep_off), rng.random_range(-w / 2.0..=w / 2.0), 0.0);
         if rng.random_bool(boxes) {
             let h = Vec3::new(r_obs, r_obs, r_obs);
@@ -155,6 +172,7 @@ pub(crate) fn apply_mix(specs: &mut [AgentSpec], mix: &Mix, seed: u64, speed_max
     if !speed.is_finite() || speed <= 0.0 {
         return Err(("mix.predictable_speed".into(), "must be positive and finite".into()));
     }
+    intervade_swarm::speed("mix.predictable_speed", speed).map_err(|e| (e.field, e.reason))?;
     let waypoints = match mix.predictable_path.as_deref() {
         None | Some("waypoints") => true,
         Some("constant_velocity") => false,

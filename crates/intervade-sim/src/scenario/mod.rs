@@ -6,6 +6,8 @@ mod file;
 mod generators;
 mod layout;
 mod resize;
+mod start;
+pub(crate) mod strict;
 mod toml_error;
 mod validate;
 
@@ -33,9 +35,18 @@ pub struct Scenario {
     /// The file's tables that made `agents` (`None` if not read from a file): what
     /// [`Scenario::with_agents`] generates anew.
     source: Option<file::AgentSource>,
+    /// What the load found suspect but not invalid (see [`Scenario::warnings`]).
+    warnings: Vec<ScenarioError>,
 }
 
 impl Scenario {
+    /// Most agents a scenario holds, obstacles included: a layout's `count` (times its
+    /// `flows`), its `obstacles`, the `[[agent]]` and `[[obstacle]]` lists, their total, and
+    /// [`Scenario::with_agents`]. Checked before anything is generated.
+    pub const MAX_AGENTS: usize = 1_000_000;
+    /// Largest step budget of a file (`steps`).
+    pub const MAX_STEPS: usize = 10_000_000;
+
     /// Names of the standard scenarios, embedded in the binary.
     pub const BUILTIN: &'static [&'static str] = builtin::NAMES;
 
@@ -60,6 +71,13 @@ impl Scenario {
     pub fn parse(file: &str, text: &str) -> Result<Self, ScenarioError> {
         let raw: file::ScenarioFile = toml::from_str(text).map_err(|e| toml_error::locate(file, text, &e))?;
         validate::build(file, raw)
+    }
+
+    /// What the load found suspect but not invalid, each located like an error (file, field,
+    /// reason): agents that start in contact with each other or with an obstacle (at most one
+    /// warning for each, naming the first pair and counting the others).
+    pub fn warnings(&self) -> &[ScenarioError] {
+        &self.warnings
     }
 
     /// A simulation with this scenario's settings and agents, not yet stepped.

@@ -10,10 +10,12 @@ impl Scenario {
     /// layout's `flows` (rounded up), `[mix]`, listed agents and obstacles applied as on load;
     /// then, as for a listed one, the first `n` moving agents are kept. Obstacles are always
     /// kept. Agents changed by hand since the load are not seen by a generated scenario.
+    /// `n` is at most [`Scenario::MAX_AGENTS`].
     pub fn with_agents(&self, n: usize) -> Result<Scenario, ScenarioError> {
         if n == 0 {
             return Err(ScenarioError::new(&self.file, "agents", "must be at least 1"));
         }
+        validate::bounded_count("agents", n).map_err(|(f, r)| ScenarioError::new(&self.file, f, r))?;
         let mut out = self.clone();
         let generated = self.source.as_ref().filter(|s| s.layout.as_ref().is_some_and(|l| l.count.is_some()));
         if let Some(source) = generated {
@@ -22,7 +24,7 @@ impl Scenario {
                 let flows = layout.flows.filter(|&f| f > 0).unwrap_or(1);
                 layout.count = Some(n.div_ceil(flows));
             }
-            out.agents = validate::agents(&self.file, &source, &self.config)?;
+            out.agents = validate::agents(&self.file, &source, &self.config)?.0;
             out.source = Some(source);
         }
         let mut moving = 0;
@@ -33,6 +35,7 @@ impl Scenario {
             moving += 1;
             moving <= n
         });
+        out.warnings = validate::start_warnings(&out.file, &out.agents, &out.config);
         Ok(out)
     }
 }

@@ -1,5 +1,8 @@
 //! From a parsed file to a `Scenario`: explicit checks (NaN, negative radius, unknown kinds,
-//! parameters a layout does not use, ...) naming the file and the field.
+//! parameters a layout does not use, fields of another kind, counts beyond their bound, ...)
+//! naming the file and the field; then every agent admitted as the simulation will admit it
+//! (the swarm's checks included), goals inside obstacles refused and starts in contact
+//! reported (`start.rs`).
 
 use super::file::{AgentSource, Body, Entry, ObstacleEntry, ScenarioFile};
 use super::layout::{apply_mix, generate, Problem};
@@ -12,6 +15,35 @@ use intervade_swarm::holonomic;
 
 fn v3(a: [f64; 3]) -> Vec3 {
     Vec3::new(a[0], a[1], a[2])
+}
+
+/// The swarm's error as a located problem.
+fn problem(e: intervade_swarm::SwarmError) -> Problem {
+    (e.field, e.reason)
+}
+
+/// A count of agents at most [`Scenario::MAX_AGENTS`].
+pub(crate) fn bounded_count(field: &str, n: usize) -> Result<usize, Problem> {
+    if n > Scenario::MAX_AGENTS {
+        return Err((field.into(), format!("must be at most {}, got {n}", Scenario::MAX_AGENTS)));
+    }
+    Ok(n)
+}
+
+/// Rejects the fields given in `given` that `kind` does not take: `(name, set)` pairs.
+fn only_fields(
+    at: impl Fn(&str) -> String,
+    what: &str,
+    kind: &str,
+    given: &[(&str, bool)],
+    allowed: &[&str],
+) -> Result<(), Problem> {
+    match given.iter().find(|(name, set)| *set && !allowed.contains(name)) {
+        Some((name, _)) => {
+            Err((at(name), format!("is not a field of {what} kind `{kind}` (it takes: {})", allowed.join(", "))))
+        }
+        None => Ok(()),
+    }
 }
 
 fn check(field: &str, x: f64, non_negative: bool) -> Result<f64, Problem> {
@@ -27,8 +59,10 @@ fn check(field: &str, x: f64, non_negative: bool) -> Result<f64, Problem> {
 /// The limits of `[agents]`.
 fn limits(b: &Body, dt: f64) -> Result<Limits, Problem> {
     check("agents.radius", b.radius, true)?;
+    intervade_swarm::length("agents.radius", b.radius).map_err(problem)?;
     check("agents.speed_min", b.speed_min, true)?;
     check("agents.speed_max", b.speed_max, true)?;
+    intervade_swarm::speed("agents.speed_max", b.speed_max).map_err(problem)?;
     let optional = [
         ("accel_max", b.accel_max),
         ("yaw_rate_max", b.yaw_rate_max),
@@ -69,10 +103,33 @@ fn limits(b: &Body, dt: f64) -> Result<Limits, Problem> {
 
 fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, Problem> {
     let at = |f: &str| format!("agent[{k}].{f}");
+    let given = [
+        ("position", e.position.is_some()),
+        ("goal", e.goal.is_some()),
+        ("velocity", e.velocity.is_some()),
+        ("waypoints", e.waypoints.is_some()),
+        ("speed", e.speed.is_some()),
+        ("yaw", e.yaw.is_some()),
+    ];
+    let allowed: &[&str] = match e.kind.as_str() {
+        "cooperative" => &["position", "goal", "radius", "speed", "yaw"],
+        "random" => &["position", "radius", "speed", "yaw"],
+        "constant_velocity" => &["position", "velocity", "radius"],
+        "waypoints" => &["waypoints", "radius"],
+        _ => &["position", "goal", "velocity", "waypoints", "radius", "speed", "yaw"],
+    };
+    only_fields(at, "agent", &e.kind, &given, allowed)?;
     let radius = match e.radius {
-        Some(r) => check(&at("radius"), r, true)?,
+        Some(r) => {
+            check(&at("radius"), r, true)?;
+            intervade_swarm::length(&at("radius"), r).map_err(problem)?;
+            r
+        }
         None => radius,
     };
+    if let Some(v) = e.velocity {
+        intervade_swarm::velocity(&at("velocity"), v3(v)).map_err(problem)?;
+    }
     let position = e.position.map(v3);
     let need = |v: Option<Vec3>, f: &str| v.ok_or_else(|| (at(f), format!("is required for kind `{}`", e.kind)));
     let mut spec = match e.kind.as_str() {
@@ -100,6 +157,7 @@ fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, 
     };
     if let Some(s) = e.speed {
         spec.speed = check(&at("speed"), s, true)?;
+        intervade_swarm::speed(&at("speed"), s).map_err(problem)?;
     }
     if let Some(y) = e.yaw {
         spec.yaw = check(&at("yaw"), y, false)?;
@@ -109,12 +167,26 @@ fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, 
 
 fn obstacle(k: usize, o: &ObstacleEntry) -> Result<AgentSpec, Problem> {
     let at = |f: &str| format!("obstacle[{k}].{f}");
+    let given = [
+        ("center", o.center.is_some()),
+        ("radius", o.radius.is_some()),
+        ("min", o.min.is_some()),
+        ("max", o.max.is_some()),
+    ];
+    let allowed: &[&str] = match o.kind.as_str() {
+        "sphere" => &["center", "radius"],
+        "aabb" => &["min", "max"],
+        _ => &["center", "radius", "min", "max"],
+    };
+    only_fields(at, "obstacle", &o.kind, &given, allowed)?;
     let need =
         |v: Option<[f64; 3]>, f: &str| v.map(v3).ok_or_else(|| (at(f), format!("is required for kind `{}`", o.kind)));
     match o.kind.as_str() {
         "sphere" => {
             let r = o.radius.ok_or_else(|| (at("radius"), "is required for kind `sphere`".to_string()))?;
-            Ok(AgentSpec::sphere(need(o.center, "center")?, check(&at("radius"), r, true)?))
+            check(&at("radius"), r, true)?;
+            intervade_swarm::length(&at("radius"), r).map_err(problem)?;
+            Ok(AgentSpec::sphere(need(o.center, "center")?, r))
         }
         "aabb" => Ok(AgentSpec::aabb(need(o.min, "min")?, need(o.max, "max")?)),
         other => Err((at("kind"), format!("unknown obstacle kind `{other}` (sphere, aabb)"))),
@@ -126,10 +198,17 @@ pub(crate) fn build(file: &str, raw: ScenarioFile) -> Result<Scenario, ScenarioE
     if raw.name.trim().is_empty() {
         return Err(ScenarioError::new(file, "name", "must not be empty"));
     }
+    if raw.steps > Scenario::MAX_STEPS {
+        return Err(ScenarioError::new(
+            file,
+            "steps",
+            format!("must be at most {}, got {}", Scenario::MAX_STEPS, raw.steps),
+        ));
+    }
     raw.config.validate().map_err(|e| ScenarioError::new(file, e.field, e.reason))?;
     let source =
         AgentSource { body: raw.agents, layout: raw.layout, mix: raw.mix, agent: raw.agent, obstacle: raw.obstacle };
-    let agents = agents(file, &source, &raw.config)?;
+    let (agents, warnings) = agents(file, &source, &raw.config)?;
     Ok(Scenario {
         name: raw.name,
         description: raw.description,
@@ -138,13 +217,21 @@ pub(crate) fn build(file: &str, raw: ScenarioFile) -> Result<Scenario, ScenarioE
         agents,
         max_steps: raw.steps,
         source: Some(source),
+        warnings,
     })
 }
 
 /// The checked agents of `source` under `config` (a validated one): the layout's, mixed,
-/// then the listed agents, then the obstacles.
-pub(crate) fn agents(file: &str, source: &AgentSource, config: &SimConfig) -> Result<Vec<AgentSpec>, ScenarioError> {
+/// then the listed agents, then the obstacles; and the warnings of their start.
+pub(crate) fn agents(
+    file: &str,
+    source: &AgentSource,
+    config: &SimConfig,
+) -> Result<(Vec<AgentSpec>, Vec<ScenarioError>), ScenarioError> {
     let err = |(field, reason): Problem| ScenarioError::new(file, field, reason);
+    // The listed ones are in memory already (parsed); each list is bounded all the same.
+    bounded_count("agent", source.agent.len()).map_err(err)?;
+    bounded_count("obstacle", source.obstacle.len()).map_err(err)?;
     let dt = config.dt;
     let body = &source.body;
     let lim = limits(body, dt).map_err(err)?;
@@ -163,9 +250,29 @@ pub(crate) fn agents(file: &str, source: &AgentSource, config: &SimConfig) -> Re
     if agents.is_empty() {
         return Err(ScenarioError::new(file, "layout", "the scenario has no agents (give [layout] or [[agent]])"));
     }
-    // Every agent must be admissible as the simulation will check it.
-    for (i, spec) in agents.iter().enumerate() {
-        crate::admit::admit(config, i, spec.clone()).map_err(|e| ScenarioError::new(file, e.field, e.reason))?;
+    if agents.len() > Scenario::MAX_AGENTS {
+        let field = if !source.obstacle.is_empty() { "obstacle" } else { "agent" };
+        return Err(ScenarioError::new(
+            file,
+            field,
+            format!("the scenario holds {} agents and obstacles, at most {}", agents.len(), Scenario::MAX_AGENTS),
+        ));
     }
-    Ok(agents)
+    // Every agent must be admissible as the simulation will check it: its own checks, then
+    // the swarm's (the bounds on what reaches ORCA, a mover's speed against its limits).
+    let sim_err = |e: crate::SimError| ScenarioError::new(file, e.field, e.reason);
+    let mut swarm = intervade_swarm::Swarm::new(config.swarm()).map_err(sim_err)?;
+    for (i, spec) in agents.iter().enumerate() {
+        let agent = crate::admit::admit(config, i, spec.clone()).map_err(sim_err)?;
+        crate::members::join(&mut swarm, &agent).map_err(sim_err)?;
+    }
+    drop(swarm);
+    super::start::goals_clear_of_obstacles(&agents, config).map_err(err)?;
+    let warnings = start_warnings(file, &agents, config);
+    Ok((agents, warnings))
+}
+
+/// The warnings of the start of `agents` (checked ones), located in `file`.
+pub(crate) fn start_warnings(file: &str, agents: &[AgentSpec], config: &SimConfig) -> Vec<ScenarioError> {
+    super::start::contacts(agents, config).into_iter().map(|(f, r)| ScenarioError::new(file, f, r)).collect()
 }

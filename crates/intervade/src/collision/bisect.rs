@@ -4,6 +4,10 @@
 //! `c_i > b`) is proved free. Dimensions are shrunk in turn, each within the box the
 //! previous ones left, so `U \ J` is a union of proved-free slabs: a command outside the
 //! open box `J` is proved free against this secondary.
+//!
+//! A side's bisection stops early when a step leaves it unchanged (the midpoint rounded to
+//! an end of an interval a few ulps wide): the test is a function of the box, so every
+//! later step would repeat it with the same outcome, and the result is that of all steps.
 
 use crate::interval::{Inclusion, Interval};
 use crate::model::{CommandBox, DIMS};
@@ -28,19 +32,29 @@ pub fn bisect_collision_box(
         let (mut a, mut a_out) = (full.lo, full.hi);
         for _ in 0..n {
             let m = Interval::new_unchecked(a, a_out).mid();
+            let before = (a, a_out);
             if test(&j.with(dim, Interval::new_unchecked(a, m))).is_free() {
                 a = m;
             } else {
                 a_out = m;
             }
+            if (a, a_out) == before {
+                // No progress (the midpoint rounded to an end): every later step would
+                // repeat this test with this outcome.
+                break;
+            }
         }
         let (mut b, mut b_out) = (full.hi, a);
         for _ in 0..n {
             let m = Interval::new_unchecked(b_out, b).mid();
+            let before = (b, b_out);
             if test(&j.with(dim, Interval::new_unchecked(m, b))).is_free() {
                 b = m;
             } else {
                 b_out = m;
+            }
+            if (b, b_out) == before {
+                break;
             }
         }
         if a >= b {

@@ -4,6 +4,13 @@
 //! union is the inner approximation of the free set), boxes where a collision is certain
 //! are dropped, undecided boxes are bisected along their widest dimension (widths scaled
 //! by `U`'s) until they are narrower than `eps` times `U` or the box budget is spent.
+//!
+//! Only a dimension that can be halved is bisected: one whose midpoint rounds to an end
+//! (a box a few ulps wide there, e.g. when `eps` lies below the float resolution or `U`
+//! itself is that narrow) would split into a copy of itself. A box with no such dimension
+//! left is an undecided leaf: no box is tested twice, and a box is halved at most about
+//! 2^11 times per dimension in `f64` (the exponent and mantissa bits of its widths), however
+//! small `eps` is; the budget `max_boxes` (at most `MAX_BOXES`) bounds the total.
 
 use crate::interval::Inclusion;
 use crate::model::{CommandBox, DIMS};
@@ -78,12 +85,13 @@ pub fn pave(
     counts
 }
 
-/// Dimension of largest relative width, if that width is still above `eps`.
+/// Dimension of largest relative width, if that width is still above `eps`, among those
+/// that can be halved (`Interval::halvable`).
 fn widest(b: &CommandBox, scale: &[Real; DIMS], eps: Real) -> Option<usize> {
     let mut best = None;
     let mut best_w = eps;
     for (dim, &s) in scale.iter().enumerate() {
-        if s > 0.0 {
+        if s > 0.0 && b.get(dim).halvable() {
             let w = b.get(dim).width() / s;
             if w > best_w {
                 best_w = w;
@@ -92,4 +100,34 @@ fn widest(b: &CommandBox, scale: &[Real; DIMS], eps: Real) -> Option<usize> {
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pave;
+    use crate::interval::{Inclusion, Interval};
+    use crate::model::{Command, CommandBox};
+    use crate::real::Real;
+
+    /// `[x, x + k ulps]`.
+    fn ulps(x: Real, k: usize) -> Interval {
+        let hi = (0..k).fold(x, |h, _| h.next_up());
+        Interval::new_unchecked(x, hi)
+    }
+
+    /// In both precisions: a box that cannot be halved is a leaf, and `eps` below the
+    /// resolution refines a U a few ulps wide to the resolution, not to the budget.
+    #[test]
+    fn boxes_that_cannot_be_halved_are_leaves() {
+        let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
+        let (mut stack, mut free) = ([empty; 512], [empty; 512]);
+        let one = CommandBox { speed: ulps(1.0, 1), yaw: Interval::point(0.0), pitch: Interval::point(0.0) };
+        let counts = pave(&one, Real::MIN_POSITIVE, 1 << 20, &mut stack, &mut free, |_| Inclusion::Undecided);
+        assert_eq!((counts.tested, counts.undecided), (1, 1), "{counts:?}");
+        let few = CommandBox { speed: ulps(1.0, 4), yaw: ulps(-3.0, 4), pitch: ulps(0.5, 4) };
+        let counts = pave(&few, Real::MIN_POSITIVE, 1 << 20, &mut stack, &mut free, |_| Inclusion::Undecided);
+        assert!(counts.tested < 1000, "{counts:?}");
+        assert!(Interval::new_unchecked(1.0, 2.0).halvable() && !ulps(1.0, 1).halvable());
+        assert!(!Interval::point(1.0).halvable() && !ulps(0.0, 1).halvable());
+    }
 }

@@ -30,6 +30,7 @@ pub fn seed_collision_box(
         for _ in 0..n {
             let (ll, lr) = l.bisect(dim);
             let (rl, rr) = r.bisect(dim);
+            let before = (l, r);
             if test(&r).is_free() {
                 (l, r) = (ll, lr);
             } else if test(&l).is_free() {
@@ -37,6 +38,11 @@ pub fn seed_collision_box(
             } else {
                 l = if test(&ll).is_free() { lr } else { ll };
                 r = if test(&rr).is_free() { rl } else { rr };
+            }
+            if (l, r) == before {
+                // No progress (halves a few ulps wide are their own halves): every later
+                // step would repeat these tests with these outcomes.
+                break;
             }
         }
         j = j.with(dim, crate::interval::Interval::new_unchecked(l.get(dim).lo, r.get(dim).hi));

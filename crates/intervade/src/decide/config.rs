@@ -22,9 +22,11 @@ pub enum Method {
     },
     /// SIVIA paving of `U`.
     Paving {
-        /// Smallest box width, relative to `U`'s.
+        /// Smallest box width, relative to `U`'s (`> 0`; below the float resolution a box
+        /// is halved until its midpoint rounds to an end, then left undecided).
         eps: Real,
-        /// Most boxes tested.
+        /// Most boxes tested, within `1..=MAX_BOXES` (2^20). The buffers hold up to
+        /// `max_boxes + 1` boxes each, which callers often allocate: hence the bound.
         max_boxes: usize,
     },
 }
@@ -146,6 +148,12 @@ impl Default for Config {
 /// Most bisection steps per dimension (the work bound of a decision depends on it).
 pub const MAX_STEPS_PER_DIM: usize = 64;
 
+/// Most boxes a paving may test, `2^20` (`Method::Paving::max_boxes`): a bound on a
+/// decision's work (at most this many box tests per secondary) and on the buffers a caller
+/// sizes from it (two of `max_boxes + 1` boxes, 48 MiB each in `f64` at the bound), so that
+/// no count derived from it can overflow or exhaust memory.
+pub const MAX_BOXES: usize = 1 << 20;
+
 impl Config {
     /// Checks every field.
     pub fn validate(&self) -> Result<(), Error> {
@@ -158,13 +166,16 @@ impl Config {
         match self.method {
             Method::Seed { steps } | Method::Bisect { steps } => {
                 if steps.iter().any(|&n| n > MAX_STEPS_PER_DIM) {
-                    return Err(Error::new("config.method.steps", "must be at most 64 per dimension"));
+                    return Err(Error::new(
+                        "config.method.steps",
+                        "must be at most 64 per dimension (MAX_STEPS_PER_DIM)",
+                    ));
                 }
             }
             Method::Paving { eps, max_boxes } => {
                 positive("config.method.eps", eps)?;
-                if max_boxes == 0 {
-                    return Err(Error::new("config.method.max_boxes", "must be at least 1"));
+                if max_boxes == 0 || max_boxes > MAX_BOXES {
+                    return Err(Error::new("config.method.max_boxes", "must be within 1..=1048576 (2^20, MAX_BOXES)"));
                 }
             }
         }

@@ -5,7 +5,7 @@ use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
 use crate::collision::{bisect_collision_box, pave, seed_collision_box};
-use crate::error::{finite, Error};
+use crate::error::{finite, yaw, Error};
 use crate::interval::{IBox3, Inclusion};
 use crate::model::{Agent, Command, CommandBox};
 use crate::real::Real;
@@ -37,7 +37,7 @@ pub fn decide_with<'s>(
     config.validate()?;
     agent.validate()?;
     finite("preferred.speed", preferred.speed)?;
-    finite("preferred.yaw", preferred.yaw)?;
+    yaw("preferred.yaw", preferred.yaw)?;
     finite("preferred.pitch", preferred.pitch)?;
     let n = secondaries.len();
     if n > buffers.prepared.len() || n > buffers.results.len() {

@@ -10,7 +10,7 @@ mod strategy_cost;
 mod workspace;
 
 pub use crate::collision::PavingCounts;
-pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_STEPS_PER_DIM};
+pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_BOXES, MAX_STEPS_PER_DIM};
 pub use decide::{decide, decide_with};
 pub use decision::{Decision, SecondaryResult};
 pub use problem::primary_motion;

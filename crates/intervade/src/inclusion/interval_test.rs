@@ -66,6 +66,17 @@ pub fn test_motion_secondary(
     horizon: Real,
     budget: TimeBisection,
 ) -> Inclusion {
+    bisect_time(primary, secondary, reach, horizon, budget).0
+}
+
+/// [`test_motion_secondary`], and the number of slices it evaluated.
+fn bisect_time(
+    primary: &PrimaryMotion,
+    secondary: &Prepared,
+    reach: Real,
+    horizon: Real,
+    budget: TimeBisection,
+) -> (Inclusion, usize) {
     let reach2_up = up(reach * reach);
     let reach2_down = down(reach * reach);
     // (t0, t1, node): node is the slice's index in the dyadic tree of [0, horizon].
@@ -81,21 +92,22 @@ pub fn test_motion_secondary(
         evaluations += 1;
         match slice(primary, secondary, reach2_up, reach2_down, t0, t1, node) {
             Slice::Free => {}
-            Slice::Colliding => return Inclusion::Colliding,
-            Slice::Undecided if evaluations + len + 2 <= max => {
+            Slice::Colliding => return (Inclusion::Colliding, evaluations),
+            Slice::Undecided => {
                 let m = 0.5 * (t0 + t1);
-                stack[len] = (m, t1, 2 * node + 2);
-                stack[len + 1] = (t0, m, 2 * node + 1);
-                len += 2;
+                // Split within the budget, unless the midpoint rounds to an end (a slice a
+                // few ulps long): its halves would be copies of it.
+                if evaluations + len + 2 <= max && t0 < m && m < t1 {
+                    stack[len] = (m, t1, 2 * node + 2);
+                    stack[len + 1] = (t0, m, 2 * node + 1);
+                    len += 2;
+                } else {
+                    undecided = true;
+                }
             }
-            Slice::Undecided => undecided = true,
         }
     }
-    if undecided {
-        Inclusion::Undecided
-    } else {
-        Inclusion::Free
-    }
+    (if undecided { Inclusion::Undecided } else { Inclusion::Free }, evaluations)
 }
 
 /// Lower bound of the distance `|X(t)|` over `[0, horizon]` minus `reach` (negative when a
@@ -269,6 +281,35 @@ mod tests {
 
     fn oracle(i: Interval) -> Oracle {
         exact!(wide(i.lo), wide(i.hi)).unwrap()
+    }
+
+    /// A primary at the origin against a static point at `(1, 0, 0)`, reach 1: every slice
+    /// touches, so every slice is undecided and the bisection runs to its budget.
+    fn touching(horizon: Real) -> (usize, super::Inclusion) {
+        use crate::interval::IBox3;
+        use crate::model::Vec3;
+        use crate::secondary::Secondary;
+        let primary = super::PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::ZERO, then: None };
+        let s = Secondary::sphere(Vec3::new(1.0, 0.0, 0.0), 0.0).unwrap().prepare(horizon).unwrap();
+        let budget = super::TimeBisection { max_slices: super::MAX_SLICES };
+        let (inclusion, evaluations) = super::bisect_time(&primary, &s, 1.0, horizon, budget);
+        (evaluations, inclusion)
+    }
+
+    /// A slice whose midpoint rounds to an end (here the whole horizon, the least positive
+    /// subnormal) is not split into a copy of itself: it is an undecided leaf.
+    #[test]
+    fn time_bisection_stops_when_halving_makes_no_progress() {
+        let (evaluations, inclusion) = touching(Real::from_bits(1));
+        assert_eq!(inclusion, super::Inclusion::Undecided);
+        assert_eq!(evaluations, 1);
+        // Two ulps: one useful split, then leaves.
+        let (evaluations, _) = touching(Real::from_bits(2));
+        assert_eq!(evaluations, 3);
+        // An ordinary horizon still uses its budget.
+        let (evaluations, inclusion) = touching(1.0);
+        assert_eq!(inclusion, super::Inclusion::Undecided);
+        assert!(evaluations > 16, "{evaluations}");
     }
 
     proptest! {

@@ -101,6 +101,15 @@ impl Interval {
         (lo <= hi).then_some(Self { lo, hi })
     }
 
+    /// Whether [`Interval::bisect`] makes progress: the midpoint lies strictly inside, so
+    /// both halves are narrower. False for a point and for an interval one ulp wide (its
+    /// midpoint rounds to an end); every loop that halves stops there.
+    #[inline]
+    pub(crate) fn halvable(self) -> bool {
+        let m = self.mid();
+        self.lo < m && m < self.hi
+    }
+
     /// The two halves `[lo, mid]` and `[mid, hi]`.
     #[inline]
     pub fn bisect(self) -> (Self, Self) {

@@ -22,12 +22,14 @@ pub struct CommandBox {
 }
 
 impl CommandBox {
-    /// A validated box: finite bounds, `lo <= hi`, speed `>= 0`, yaw span `<= 2π`,
-    /// pitch within `[-π/2, π/2]`.
+    /// A validated box: finite bounds, `lo <= hi`, speed `>= 0`, yaw within `±MAX_YAW` and
+    /// of span `<= 2π`, pitch within `[-π/2, π/2]`.
     pub fn new(speed: Interval, yaw: Interval, pitch: Interval) -> Result<Self, Error> {
         validate_interval("command_box.speed", speed)?;
         validate_interval("command_box.yaw", yaw)?;
         validate_interval("command_box.pitch", pitch)?;
+        crate::error::yaw("command_box.yaw", yaw.lo)?;
+        crate::error::yaw("command_box.yaw", yaw.hi)?;
         if speed.lo < 0.0 {
             return Err(Error::new("command_box.speed", "must be non-negative"));
         }

@@ -1,7 +1,7 @@
 //! The state of one agent and the primary agent as the decision sees it (docs/design.md §2).
 
 use super::{CommandBox, Limits, Vec3};
-use crate::error::{finite, non_negative, Error};
+use crate::error::{finite, non_negative, yaw, Error};
 use crate::real::{Real, FRAC_PI_2};
 
 /// Position, speed, yaw and pitch.
@@ -12,7 +12,7 @@ pub struct AgentState {
     pub position: Vec3,
     /// Speed (m/s), `>= 0`.
     pub speed: Real,
-    /// Yaw (rad) from +x toward +y.
+    /// Yaw (rad) from +x toward +y, unwrapped, `|yaw| <= MAX_YAW` (2^20).
     pub yaw: Real,
     /// Pitch (rad) from the xy-plane toward +z, `|pitch| <= π/2`.
     pub pitch: Real,
@@ -32,7 +32,7 @@ impl AgentState {
             return Err(Error::new("state.position", "must be finite (not NaN or infinite)"));
         }
         non_negative("state.speed", self.speed)?;
-        finite("state.yaw", self.yaw)?;
+        yaw("state.yaw", self.yaw)?;
         if finite("state.pitch", self.pitch)?.abs() > FRAC_PI_2 {
             return Err(Error::new("state.pitch", "must be within [-pi/2, pi/2]"));
         }

@@ -45,10 +45,30 @@ impl Vec3 {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
-    /// Euclidean norm.
+    /// Euclidean norm, without overflow or underflow: `sqrt(v·v)` where `v·v` is finite and
+    /// normal (bit for bit), else scaled by the largest magnitude, so that a vector beyond
+    /// about 1e154 (1e19 in `f32`) is not infinitely long and one below 1e-154 is not 0.
     #[inline]
     pub fn norm(self) -> Real {
-        sqrt(self.dot(self))
+        let d = self.dot(self);
+        // Above this, squares that underflowed weigh less than an ulp of the sum.
+        if d.is_finite() && d >= Real::MIN_POSITIVE / Real::EPSILON {
+            return sqrt(d);
+        }
+        self.scaled_norm(d)
+    }
+
+    #[cold]
+    fn scaled_norm(self, d: Real) -> Real {
+        if !self.is_finite() {
+            return sqrt(d); // ∞ (an infinite coordinate) or NaN
+        }
+        let m = self.x.abs().max(self.y.abs()).max(self.z.abs());
+        if m == 0.0 {
+            return 0.0;
+        }
+        let s = Self::new(self.x / m, self.y / m, self.z / m);
+        m * sqrt(s.dot(s))
     }
 
     /// Whether every coordinate is finite.

@@ -42,6 +42,8 @@ impl SensedState {
         validate_interval("sensed.speed", self.speed)?;
         validate_interval("sensed.yaw", self.yaw)?;
         validate_interval("sensed.pitch", self.pitch)?;
+        crate::error::yaw("sensed.yaw", self.yaw.lo)?;
+        crate::error::yaw("sensed.yaw", self.yaw.hi)?;
         if self.speed.lo < 0.0 {
             return Err(Error::new("sensed.speed", "must be non-negative"));
         }
