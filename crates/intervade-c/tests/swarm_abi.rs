@@ -494,7 +494,10 @@ impl Drop for Pair {
 }
 
 #[test]
-#[cfg_attr(miri, ignore = "dozens of robot decisions compared with the Rust robot: over 20 minutes under Miri; a robot decision runs under Miri in tests/raw_bytes.rs")]
+#[cfg_attr(
+    miri,
+    ignore = "dozens of robot decisions compared with the Rust robot: over 20 minutes under Miri; a robot decision runs under Miri in tests/raw_bytes.rs"
+)]
 fn the_robot_through_the_abi_decides_as_the_rust_robot_and_messages_round_trip() {
     let config = SwarmConfig { dt: 0.1, horizon: 0.2, seed: 5, ..SwarmConfig::default() };
     let robots = Pair::new(&config, 4);

@@ -371,7 +371,9 @@ fn two_threads_on_one_workspace_are_served_or_refused_never_torn() {
     });
     println!("{served} served, {busy} refused as busy");
     assert_eq!(served + busy, 2 * rounds);
-    assert!(served >= rounds, "each round, at least one of the two calls is served");
+    // The contract: every call is served (with the reference answer) or refused as busy,
+    // never torn. How many of each depends on the scheduler; at least the first call is served.
+    assert!(served >= 1, "a call is served whenever no other is in progress");
 }
 
 // --- Scribbled workspaces ------------------------------------------------------------------

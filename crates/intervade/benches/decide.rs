@@ -3,7 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use intervade::inclusion::{test_motion_secondary, PrimaryMotion, TimeBisection};
-use intervade::{decide, Command, Config, Vec3, Workspace};
+use intervade::{decide, Command, Config, Method, Vec3, Workspace};
 use std::borrow::Cow;
 use std::hint::black_box;
 
@@ -14,13 +14,20 @@ use scene::*;
 fn bench(c: &mut Criterion) {
     let agent = agent();
     let secs = secondaries();
-    let config = Config { horizon: 2.0 * DT, ..Config::default() };
+    // The settings docs/performance.md measured (10 bisection steps, 4 time slices), pinned
+    // so that the library's defaults may change without moving the numbers under them.
+    let config = Config {
+        horizon: 2.0 * DT,
+        method: Method::Bisect { steps: [10; 3] },
+        time: TimeBisection { max_slices: 4 },
+        ..Config::default()
+    };
 
     let u = agent.admissible(DT).unwrap();
     let prepared = secs[0].prepare(config.horizon).unwrap();
     let motion = PrimaryMotion { position: Vec3::ZERO, velocity: u.velocity_enclosure(), then: None };
     c.bench_function("inclusion test (interval, U vs one random mover)", |b| {
-        b.iter(|| test_motion_secondary(black_box(&motion), &prepared, 1.0, DT, TimeBisection::default()))
+        b.iter(|| test_motion_secondary(black_box(&motion), &prepared, 1.0, DT, config.time))
     });
 
     // Toward the densest neighbours: the preferred command is not free, the full method runs.

@@ -5,7 +5,8 @@
 #[path = "../benches/scene.rs"]
 mod scene;
 
-use intervade::{decide, Command, Config, Workspace};
+use intervade::inclusion::TimeBisection;
+use intervade::{decide, Command, Config, Method, Workspace};
 use scene::*;
 
 fn main() {
@@ -13,7 +14,13 @@ fn main() {
     let iterations: usize = std::env::args().nth(2).and_then(|n| n.parse().ok()).unwrap_or(1000);
     let agent = agent();
     let secs = secondaries();
-    let config = Config { horizon: 2.0 * DT, ..Config::default() };
+    // The benchmark's settings (benches/decide.rs), pinned as docs/performance.md measured them.
+    let config = Config {
+        horizon: 2.0 * DT,
+        method: Method::Bisect { steps: [10; 3] },
+        time: TimeBisection { max_slices: 4 },
+        ..Config::default()
+    };
     let preferred = match which.as_str() {
         "fast" => Command::new(1.5, -0.25, 0.0),
         _ => Command::new(2.0, 0.35, 0.0),
