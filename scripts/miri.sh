@@ -10,7 +10,9 @@
 #    on rayon's thread pool: rayon's crossbeam-epoch is known not to pass Stacked Borrows
 #    (an intrusive list that casts an entry back to its container; crossbeam-rs/crossbeam
 #    #545 and #878, "epoch is not compatible with SB but compatible with TB", PR #996);
-# 2. Tree Borrows (`-Zmiri-tree-borrows`, which crossbeam-epoch passes) over those.
+# 2. Tree Borrows (`-Zmiri-tree-borrows`, which crossbeam-epoch passes) over those, with
+#    `-Zmiri-ignore-leaks`: rayon's global pool keeps its threads (and their memory) until
+#    the process exits, which Miri otherwise reports as threads left running.
 #
 # Installs the nightly toolchain and its miri and rust-src components if missing. Tests Miri
 # cannot run at all (FFI into libc, threads on caller-provided stacks, cbindgen over the
@@ -72,7 +74,7 @@ run() {
 start=$(date +%s)
 run stacked-borrows "${MIRIFLAGS:-}" -- "${skips[@]}" "$@"
 # Only tests/swarm_abi.rs has them.
-run tree-borrows "-Zmiri-tree-borrows ${MIRIFLAGS:-}" --test swarm_abi -- "${rayon_tests[@]}" "$@"
+run tree-borrows "-Zmiri-tree-borrows -Zmiri-ignore-leaks ${MIRIFLAGS:-}" --test swarm_abi -- "${rayon_tests[@]}" "$@"
 elapsed=$(($(date +%s) - start))
 
 echo
