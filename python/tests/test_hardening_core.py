@@ -80,3 +80,26 @@ def test_a_paving_of_boxes_that_cannot_be_halved_returns_at_once() -> None:
     config = iv.Config(method="paving", eps=5e-324, max_boxes=4096)
     d = iv.decide(robot(limits=limits), iv.Command(2.0, 0.0), near, config)
     assert d.paving is not None and d.paving.tested <= 4096
+
+
+# ---- item 7: a random mover sensed beyond its own limits ----
+
+
+def test_a_random_mover_sensed_beyond_its_limits_is_refused() -> None:
+    # Twin of a_random_mover_sensed_beyond_its_limits_is_refused: one step of accel_max is
+    # 0.5 m/s and of pitch_rate_max 0.25 rad; beyond that the mover breaks its limits.
+    limits = iv.Limits(0.0, 2.0, 1.0, 1.0, 0.5, 0.3)
+    at = (3.0, 0.0, 0.0)
+
+    def mover(speed: object, pitch: object) -> iv.Secondary:
+        return iv.Secondary.random(iv.SensedState(at, speed, 0.0, pitch), limits, 0.5, 0.3)
+
+    mover(2.5, 0.0)
+    mover(0.0, 0.55)
+    for speed, pitch, field in [(50.0, 0.0, "sensed.speed"), ((2.6, 3.0), 0.0, "sensed.speed"), (1.0, -0.6, "sensed.pitch")]:
+        with pytest.raises(ValueError) as e:
+            mover(speed, pitch)
+        assert e.value.field == field, str(e.value)  # type: ignore[attr-defined]
+    with pytest.raises(ValueError) as e:
+        iv.Secondary.random(iv.AgentState(at, 50.0, 0.0, 0.0), limits, 0.5, 0.3)
+    assert e.value.field == "sensed.speed"  # type: ignore[attr-defined]

@@ -192,3 +192,32 @@ fn paving_decision_with_a_sub_resolution_eps_returns() {
     let counts = d.paving.expect("paving counts");
     assert!(counts.tested <= 4096, "{counts:?}");
 }
+
+// ---------------------------------------------------------------- item 7: a mover beyond its limits
+
+/// A random mover sensed far above its own `speed_max` (or pitched far past `pitch_max`)
+/// breaks its declared limits: its reach, clipped to them, would not hold it. Refused by
+/// name, as the primary is for the same; within one step of change it is accepted.
+#[test]
+fn a_random_mover_sensed_beyond_its_limits_is_refused() {
+    use intervade::secondary::{RandomMover, SensedState};
+    let l = Limits::new(0.0, 2.0, 1.0, 1.0, 0.5, 0.3).unwrap();
+    let at = AgentState::new(Vec3::new(3.0, 0.0, 0.0), 1.0, 0.0, 0.0).unwrap();
+    let mover = |speed: Interval, pitch: Interval| {
+        let state = SensedState { speed, pitch, ..SensedState::exact(&at) };
+        RandomMover { state, limits: l, dt: 0.5 }
+    };
+    // One step of accel_max is 0.5 m/s; of pitch_rate_max, 0.25 rad.
+    assert!(mover(point(2.5), point(0.0)).validate().is_ok(), "speed_max + one step");
+    assert!(mover(point(0.0), point(0.55)).validate().is_ok(), "pitch_max + one step");
+    let e = mover(point(50.0), point(0.0)).validate().expect_err("speed 50");
+    assert_eq!(e.field, "sensed.speed", "{e}");
+    let e = mover(Interval::new_unchecked(2.6, 3.0), point(0.0)).validate().expect_err("speed [2.6, 3]");
+    assert_eq!(e.field, "sensed.speed", "{e}");
+    let e = mover(point(1.0), point(-0.6)).validate().expect_err("pitch -0.6");
+    assert_eq!(e.field, "sensed.pitch", "{e}");
+    // And as a secondary of a decision, built from an exactly known state.
+    let fast = AgentState::new(Vec3::new(3.0, 0.0, 0.0), 50.0, 0.0, 0.0).unwrap();
+    let e = Secondary::random(fast, l, 0.5, 0.3).expect_err("secondary at 50 m/s");
+    assert_eq!(e.field, "sensed.speed", "{e}");
+}

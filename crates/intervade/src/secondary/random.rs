@@ -78,11 +78,30 @@ pub struct Reach {
 }
 
 impl RandomMover {
-    /// Checks state, limits and step.
+    /// Checks state, limits and step, and that the sensed state is one the limits allow up to
+    /// a step of change (the rule of a controlled agent's state, `CommandBox::admissible`): a
+    /// mover sensed beyond that breaks its declared limits, and its reach, clipped to them,
+    /// would not hold it.
     pub fn validate(&self) -> Result<(), Error> {
         self.state.validate()?;
         self.limits.validate()?;
         positive("random.dt", self.dt)?;
+        let l = &self.limits;
+        // One step of change, rounded up: the test only refuses what is surely too far.
+        let (speed_step, pitch_step) = (up(l.accel_max * self.dt), up(l.pitch_rate_max * self.dt));
+        let (s, p) = (self.state.speed, self.state.pitch);
+        if down(s.lo - speed_step) > l.speed_max || up(s.hi + speed_step) < l.speed_min {
+            return Err(Error::new(
+                "sensed.speed",
+                "is farther from [speed_min, speed_max] than one step of accel_max",
+            ));
+        }
+        if down(p.lo - pitch_step) > l.pitch_max || up(p.hi + pitch_step) < -l.pitch_max {
+            return Err(Error::new(
+                "sensed.pitch",
+                "is farther from [-pitch_max, pitch_max] than one step of pitch_rate_max",
+            ));
+        }
         Ok(())
     }
 
