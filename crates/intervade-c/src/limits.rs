@@ -12,6 +12,8 @@ pub const INTERVADE_MAX_SECONDARIES: usize = 65_536;
 /// Most paving boxes: a workspace's `max_boxes`, `intervade_config.paving_max_boxes` and the
 /// swarm's `config.interval.max_boxes` (the swarm allocates that many boxes per decision).
 pub const INTERVADE_MAX_BOXES: usize = 1 << 20;
+// A literal for cbindgen's header, held to the core's bound here.
+const _: () = assert!(INTERVADE_MAX_BOXES == intervade_core::decide::MAX_BOXES);
 
 /// Most waypoints of one mover (`intervade_waypoints.len`, the `len` of
 /// `intervade_swarm_add_waypoints_mover`).
