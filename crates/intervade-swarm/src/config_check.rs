@@ -123,13 +123,15 @@ pub(crate) fn velocity_within(field: &str, v: intervade::Vec3, bound: f64) -> Re
 /// `speed_max` (`{prefix}.limits.speed_max`), which ORCA takes as its speed bound. The
 /// limits are otherwise the core's to check.
 pub(crate) fn body(prefix: &str, radius: f64, limits: Option<&Limits>) -> Result<(), SwarmError> {
-    let at = |f: &str| if prefix.is_empty() { f.to_string() } else { format!("{prefix}.{f}") };
-    length(&at("radius"), radius)?;
-    if let Some(l) = limits {
-        l.validate().map_err(|e| SwarmError::core(prefix, e))?;
-        speed(&at("limits.speed_max"), l.speed_max)?;
-    }
-    Ok(())
+    let check = || {
+        length("radius", radius)?;
+        if let Some(l) = limits {
+            l.validate().map_err(|e| SwarmError::core("", e))?;
+            speed("limits.speed_max", l.speed_max)?;
+        }
+        Ok(())
+    };
+    check().map_err(|e: SwarmError| e.under(prefix))
 }
 
 impl SwarmConfig {

@@ -100,7 +100,7 @@ impl Obstacle {
 
     /// Checks its radius and shape (`field` names it in errors).
     pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
-        crate::config_check::length(&format!("{field}.radius"), self.radius)?;
+        crate::config_check::length("radius", self.radius).map_err(|e| e.under(field))?;
         self.shape.validate().map_err(|e| SwarmError::core(field, e))
     }
 
@@ -114,47 +114,52 @@ impl Mover {
     /// Checks its radius and motion (`field` names it in errors, e.g. `agents[3]`).
     pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
         let m = self;
-        let at = |f: &str| format!("{field}.{f}");
-        crate::config_check::body(field, m.radius, None)?;
-        match &m.motion {
-            MoverMotion::Random { state, limits } => {
-                state.validate(&at("state"))?;
-                crate::config_check::body(field, m.radius, Some(limits))
+        let check = || {
+            crate::config_check::body("", m.radius, None)?;
+            match &m.motion {
+                MoverMotion::Random { state, limits } => {
+                    state.validate("state")?;
+                    crate::config_check::body("", m.radius, Some(limits))
+                }
+                MoverMotion::ConstantVelocity { time, position, velocity } => {
+                    crate::config_check::finite("time", *time)?;
+                    check_box("position", position)?;
+                    crate::measured::check_spread("position", position)?;
+                    check_box("velocity", velocity)?;
+                    // A measured velocity: the declared bound with room for sensing errors.
+                    let bound = crate::config_check::MEASURED * crate::config_check::MAX_SPEED;
+                    let corner = |pick: fn(intervade::Interval) -> f64| {
+                        Vec3::new(pick(velocity.x), pick(velocity.y), pick(velocity.z))
+                    };
+                    crate::config_check::velocity_within("velocity", corner(|i| i.lo), bound)?;
+                    crate::config_check::velocity_within("velocity", corner(|i| i.hi), bound)
+                }
+                MoverMotion::Waypoints { points, tolerance } => {
+                    check_waypoints(points, *tolerance).map_err(|e| e.under("waypoints"))
+                }
             }
-            MoverMotion::ConstantVelocity { time, position, velocity } => {
-                crate::config_check::finite(&at("time"), *time)?;
-                check_box(&at("position"), position)?;
-                crate::measured::check_spread(&at("position"), position)?;
-                check_box(&at("velocity"), velocity)?;
-                // A measured velocity: the declared bound with room for sensing errors.
-                let bound = crate::config_check::MEASURED * crate::config_check::MAX_SPEED;
-                let corner = |pick: fn(intervade::Interval) -> f64| {
-                    Vec3::new(pick(velocity.x), pick(velocity.y), pick(velocity.z))
-                };
-                crate::config_check::velocity_within(&at("velocity"), corner(|i| i.lo), bound)?;
-                crate::config_check::velocity_within(&at("velocity"), corner(|i| i.hi), bound)
-            }
-            MoverMotion::Waypoints { points, tolerance } => check_waypoints(&at("waypoints"), points, *tolerance),
-        }
+        };
+        check().map_err(|e| e.under(field))
     }
 }
 
-fn check_waypoints(field: &str, points: &[TimedPoint], tolerance: f64) -> Result<(), SwarmError> {
-    crate::config_check::length(&format!("{field}.tolerance"), tolerance)?;
+/// Errors name fields relative to the waypoint list (`tolerance`, `[k].t`, ...).
+fn check_waypoints(points: &[TimedPoint], tolerance: f64) -> Result<(), SwarmError> {
+    crate::config_check::length("tolerance", tolerance)?;
     if points.is_empty() {
-        return Err(SwarmError::new(field, "must not be empty"));
+        return Err(SwarmError::new("", "must not be empty"));
     }
     for (k, w) in points.iter().enumerate() {
         if !w.position.is_finite() {
-            return Err(SwarmError::new(format!("{field}[{k}].position"), "must be finite (not NaN or infinite)"));
+            return Err(SwarmError::new(format!("[{k}].position"), "must be finite (not NaN or infinite)"));
         }
-        crate::config_check::finite(&format!("{field}[{k}].t"), w.t)?;
+        crate::config_check::finite("t", w.t).map_err(|e| SwarmError::new(format!("[{k}].t"), e.reason))?;
         if k > 0 && w.t <= points[k - 1].t {
-            return Err(SwarmError::new(format!("{field}[{k}].t"), "must be strictly increasing"));
+            return Err(SwarmError::new(format!("[{k}].t"), "must be strictly increasing"));
         }
     }
     // The velocity a sensor would report (what ORCA sees) is at most the fastest segment's.
-    crate::config_check::speed(&format!("{field}.speed"), crate::seen::path_speed(points))
+    crate::config_check::speed("speed", crate::seen::path_speed(points))
 }
 
 fn check_box(field: &str, b: &IBox3) -> Result<(), SwarmError> {

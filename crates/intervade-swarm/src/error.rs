@@ -17,6 +17,18 @@ impl SwarmError {
         Self { field: field.into(), reason: reason.into() }
     }
 
+    /// The same error, its field under `prefix` (e.g. `agents[3]`; none if empty). The checks
+    /// name fields relative to what they check and the caller prefixes them on error only:
+    /// a check that passes formats nothing (it runs on every message, every step). An index
+    /// joins without a dot: `waypoints` and `[2].t` make `waypoints[2].t`.
+    pub fn under(mut self, prefix: &str) -> Self {
+        if !prefix.is_empty() {
+            let dot = if self.field.is_empty() || self.field.starts_with('[') { "" } else { "." };
+            self.field = format!("{prefix}{dot}{}", self.field);
+        }
+        self
+    }
+
     /// The core's error, its field prefixed by `prefix` (e.g. `agents[3]`).
     pub fn core(prefix: &str, e: intervade::Error) -> Self {
         let field = if prefix.is_empty() { e.field.to_string() } else { format!("{prefix}.{}", e.field) };

@@ -35,16 +35,19 @@ impl Measured {
     /// the declared ones): speeds at most `MEASURED·MAX_SPEED`, the position box at most
     /// `MEASURED·MAX_LENGTH` wide on each axis.
     pub fn validate(&self, field: &str) -> Result<(), SwarmError> {
-        finite(&format!("{field}.time"), self.time)?;
-        self.state.validate().map_err(|e| SwarmError::new(format!("{field}.{}", e.field), e.reason))?;
-        let bound = MEASURED * MAX_SPEED;
-        if self.state.speed.hi > bound {
-            return Err(SwarmError::new(
-                format!("{field}.speed"),
-                format!("must be at most {bound} m/s (ORCA computes in f32), got {}", show(self.state.speed.hi)),
-            ));
-        }
-        check_spread(&format!("{field}.position"), &self.state.position)
+        let check = || {
+            finite("time", self.time)?;
+            self.state.validate().map_err(|e| SwarmError::core("", e))?;
+            let bound = MEASURED * MAX_SPEED;
+            if self.state.speed.hi > bound {
+                return Err(SwarmError::new(
+                    "speed",
+                    format!("must be at most {bound} m/s (ORCA computes in f32), got {}", show(self.state.speed.hi)),
+                ));
+            }
+            check_spread("position", &self.state.position)
+        };
+        check().map_err(|e| e.under(field))
     }
 
     /// Checks that the measured speed is consistent with `limits` over a step of `dt`: within

@@ -47,10 +47,10 @@ impl Message {
     /// Checks every field (`field` names it in errors).
     pub fn validate(&self, field: &str) -> Result<(), crate::SwarmError> {
         crate::config_check::body(field, self.radius, Some(&self.limits))?;
-        self.state.validate(&format!("{field}.state"))?;
+        self.state.validate("state").map_err(|e| e.under(field))?;
         if let Some(c) = self.command {
             Command::checked(c.speed, c.yaw, c.pitch)
-                .map_err(|e| crate::SwarmError::new(format!("{field}.command"), e.reason))?;
+                .map_err(|e| crate::SwarmError::new("command", e.reason).under(field))?;
         }
         Ok(())
     }

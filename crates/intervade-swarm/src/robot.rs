@@ -234,13 +234,13 @@ impl Robot {
         // What was received is checked like what is added to a swarm: a corrupt message is
         // an error naming it, never a silently wrong proof.
         for (k, m) in around.messages.iter().enumerate() {
-            m.validate(&format!("messages[{k}]"))?;
+            m.validate("").map_err(|e| e.under(&format!("messages[{k}]")))?;
         }
         for (k, m) in around.movers.iter().enumerate() {
-            m.validate(&format!("movers[{k}]"))?;
+            m.validate("").map_err(|e| e.under(&format!("movers[{k}]")))?;
         }
         for (k, o) in around.obstacles.iter().enumerate() {
-            o.validate(&format!("obstacles[{k}]"))?;
+            o.validate("").map_err(|e| e.under(&format!("obstacles[{k}]")))?;
         }
         let c = &self.config;
         let state = own.aged(now, &self.limits, self.limits.speed_max);
