@@ -1,61 +1,154 @@
-//! Uniform grid over positions (cells hashed), so a neighbour query costs what the
-//! neighbourhood holds, not N.
+//! Uniform grid over positions, so a neighbour query costs what the neighbourhood holds, not
+//! N. The cells are a dense box over the members (counting-sorted into one array: no hashing,
+//! no allocation per cell); where that box would hold far more cells than members, the cells
+//! are made coarser, which costs queries more candidates, never a miss.
 
 use intervade::Vec3;
-use std::collections::HashMap;
 
-type Cell = (i64, i64, i64);
+/// Cells per member, at most (plus a constant): bounds the grid's memory by the members.
+const CELLS_PER_MEMBER: usize = 8;
 
 /// Points bucketed in cubic cells of side `cell`.
 pub struct Grid {
     cell: f64,
-    buckets: HashMap<Cell, Vec<u32>>,
+    /// Lowest corner of the box of members.
+    origin: Vec3,
+    /// Cells per axis.
+    dims: [usize; 3],
+    /// `items[starts[c]..starts[c + 1]]`: the members of cell `c`, by increasing index.
+    starts: Vec<u32>,
+    items: Vec<u32>,
 }
 
 impl Grid {
-    /// The grid of `points[i]` for `i` in `members`, cells of side `cell` (> 0).
+    /// The grid of `points[i]` for `i` in `members`, cells of side `cell` (> 0) or coarser.
     pub fn build(points: &[Vec3], members: impl Iterator<Item = usize>, cell: f64) -> Self {
-        let cell = if cell.is_finite() && cell > 0.0 { cell } else { 1.0 };
-        let mut buckets: HashMap<Cell, Vec<u32>> = HashMap::new();
-        for i in members {
-            buckets.entry(cell_of(points[i], cell)).or_default().push(i as u32);
+        let members: Vec<u32> = members.map(|i| i as u32).collect();
+        let mut cell = if cell.is_finite() && cell > 0.0 { cell } else { 1.0 };
+        let (mut lo, mut hi) = (Vec3::new(f64::MAX, f64::MAX, f64::MAX), Vec3::new(f64::MIN, f64::MIN, f64::MIN));
+        for &i in &members {
+            let p = points[i as usize];
+            lo = Vec3::new(lo.x.min(p.x), lo.y.min(p.y), lo.z.min(p.z));
+            hi = Vec3::new(hi.x.max(p.x), hi.y.max(p.y), hi.z.max(p.z));
         }
-        Self { cell, buckets }
+        if members.is_empty() {
+            (lo, hi) = (Vec3::ZERO, Vec3::ZERO);
+        }
+        let budget = CELLS_PER_MEMBER * members.len() + 64;
+        let count = |e: f64, cell: f64| ((e / cell).floor() as usize).saturating_add(1);
+        let dims = loop {
+            let d = [count(hi.x - lo.x, cell), count(hi.y - lo.y, cell), count(hi.z - lo.z, cell)];
+            if d[0].saturating_mul(d[1]).saturating_mul(d[2]) <= budget {
+                break d;
+            }
+            // Coarser until the box fits: at an infinite side (an extent beyond f64) every
+            // member is in one cell.
+            cell *= 2.0;
+        };
+        let mut grid =
+            Self { cell, origin: lo, dims, starts: vec![0; dims[0] * dims[1] * dims[2] + 1], items: Vec::new() };
+        let cells: Vec<usize> = members.iter().map(|&i| grid.flat(grid.index(points[i as usize]))).collect();
+        for &c in &cells {
+            grid.starts[c + 1] += 1;
+        }
+        for c in 1..grid.starts.len() {
+            grid.starts[c] += grid.starts[c - 1];
+        }
+        let mut next = grid.starts.clone();
+        grid.items = vec![0; members.len()];
+        for (&i, &c) in members.iter().zip(&cells) {
+            grid.items[next[c] as usize] = i;
+            next[c] += 1;
+        }
+        grid
+    }
+
+    /// Side of the cells (m): at least the one asked for.
+    pub fn cell(&self) -> f64 {
+        self.cell
     }
 
     /// Calls `f` on every member in the cells that a ball of `radius` around `p` touches
-    /// (a superset of the members within `radius`; the caller filters exactly). When the
-    /// ball spans more cells than the grid has buckets (a huge or infinite radius, or a
-    /// position near the limits of f64, where the cell indices saturate), the buckets are
-    /// scanned instead: the cost stays bounded by the members, never by the cells.
+    /// (a superset of the members within `radius`; the caller filters exactly).
     pub fn for_each_near(&self, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
-        let lo = cell_of(p - Vec3::new(radius, radius, radius), self.cell);
-        let hi = cell_of(p + Vec3::new(radius, radius, radius), self.cell);
-        let span = |a: i64, b: i64| u128::try_from(i128::from(b) - i128::from(a) + 1).unwrap_or(0);
-        let cells = span(lo.0, hi.0).saturating_mul(span(lo.1, hi.1)).saturating_mul(span(lo.2, hi.2));
-        if cells > self.buckets.len() as u128 {
-            let inside =
-                |c: &Cell| (lo.0..=hi.0).contains(&c.0) && (lo.1..=hi.1).contains(&c.1) && (lo.2..=hi.2).contains(&c.2);
-            // Sorted: the order does not depend on the hash map's (random) iteration order.
-            let mut found: Vec<u32> =
-                self.buckets.iter().filter(|(c, _)| inside(c)).flat_map(|(_, b)| b.iter().copied()).collect();
-            found.sort_unstable();
-            found.into_iter().for_each(|j| f(j as usize));
+        let r = Vec3::new(radius, radius, radius);
+        let (Some(lo), Some(hi)) = (self.range_index(p - r, p + r, 0), self.range_index(p - r, p + r, 1)) else {
             return;
+        };
+        self.visit(lo, hi, |_| true, &mut f);
+    }
+
+    /// Visits the members ring by ring around `p`'s cell (ring `m`: the cells `m` cells away
+    /// in the largest axis), calling `f` on each; after ring `m`, every member not visited
+    /// yet is farther than about `m·cell` from `p` (a bound a little below it, to cover the
+    /// rounding of the cell indices), and `more` says whether to go on.
+    /// `state` is what both read: `f(state, member)`, `more(state, bound)`.
+    pub fn for_each_by_rings<S>(
+        &self,
+        p: Vec3,
+        state: &mut S,
+        mut f: impl FnMut(&mut S, usize),
+        mut more: impl FnMut(&S, f64) -> bool,
+    ) {
+        let c = self.index(p);
+        let rings = (0..3).map(|a| c[a].max(self.dims[a] - 1 - c[a])).max().unwrap_or(0);
+        for m in 0..=rings {
+            let lo = [0, 1, 2].map(|a| c[a].saturating_sub(m));
+            let hi = [0, 1, 2].map(|a| (c[a] + m).min(self.dims[a] - 1));
+            // Only the shell: a cell of the cube is on ring m when one axis is m away.
+            let on_ring = |q: [usize; 3]| (0..3).any(|a| q[a].abs_diff(c[a]) == m);
+            self.visit(lo, hi, on_ring, &mut |j| f(state, j));
+            // m·cell, less a thousandth of a cell for the rounding of the cell indices.
+            if !more(state, (m as f64 - 1e-3).max(0.0) * self.cell) {
+                return;
+            }
         }
-        for x in lo.0..=hi.0 {
-            for y in lo.1..=hi.1 {
-                for z in lo.2..=hi.2 {
-                    if let Some(b) = self.buckets.get(&(x, y, z)) {
-                        b.iter().for_each(|&j| f(j as usize));
+    }
+
+    fn visit(&self, lo: [usize; 3], hi: [usize; 3], keep: impl Fn([usize; 3]) -> bool, f: &mut impl FnMut(usize)) {
+        for x in lo[0]..=hi[0] {
+            for y in lo[1]..=hi[1] {
+                let row = self.flat([x, y, 0]);
+                for z in lo[2]..=hi[2] {
+                    if keep([x, y, z]) {
+                        let (a, b) = (self.starts[row + z] as usize, self.starts[row + z + 1] as usize);
+                        self.items[a..b].iter().for_each(|&j| f(j as usize));
                     }
                 }
             }
         }
     }
-}
 
-fn cell_of(p: Vec3, cell: f64) -> Cell {
-    let c = |x: f64| (x / cell).floor() as i64;
-    (c(p.x), c(p.y), c(p.z))
+    /// The cell of `p`, clamped to the box.
+    fn index(&self, p: Vec3) -> [usize; 3] {
+        let at = |x: f64, o: f64, n: usize| (((x - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
+        [
+            at(p.x, self.origin.x, self.dims[0]),
+            at(p.y, self.origin.y, self.dims[1]),
+            at(p.z, self.origin.z, self.dims[2]),
+        ]
+    }
+
+    /// The lowest (`end` 0) or highest (1) cell of the box `[lo, hi]` of space, clamped to
+    /// the grid; `None` when that box misses the grid's.
+    fn range_index(&self, lo: Vec3, hi: Vec3, end: usize) -> Option<[usize; 3]> {
+        let mut out = [0; 3];
+        let axes = [(lo.x, hi.x, self.origin.x), (lo.y, hi.y, self.origin.y), (lo.z, hi.z, self.origin.z)];
+        for (a, (l, h, o)) in axes.into_iter().enumerate() {
+            // An infinite cell (an extent beyond f64) is the whole grid: ∞/∞ would be NaN.
+            let at = |x: f64| if self.cell.is_finite() { ((x - o) / self.cell).floor() } else { 0.0 };
+            let (l, h) = (at(l), at(h));
+            let top = (self.dims[a] - 1) as f64;
+            // NaN bounds (a NaN query) select nothing.
+            if !(h >= 0.0 && l <= top) {
+                return None;
+            }
+            out[a] = if end == 0 { l.max(0.0) as usize } else { h.min(top) as usize };
+        }
+        Some(out)
+    }
+
+    fn flat(&self, c: [usize; 3]) -> usize {
+        (c[0] * self.dims[1] + c[1]) * self.dims[2] + c[2]
+    }
 }

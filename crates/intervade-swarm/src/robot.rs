@@ -6,16 +6,17 @@
 use crate::anticipation::Anticipation;
 use crate::config::{MethodKind, Preference, SwarmConfig};
 use crate::decision::AgentDecision;
-use crate::entity::{Id, Mover, MoverMotion, Obstacle, Target};
+use crate::entity::{Id, Mover, Obstacle, Target};
 use crate::error::SwarmError;
 use crate::limits::clamp_velocity;
 use crate::measured::{half_diagonal, Measured};
 use crate::message::Message;
+use crate::near::Near;
 use crate::near::{neighbourhood, Me};
-use crate::seen::{relative_path, seen_message, seen_mover, Seen, Source};
+use crate::seen::{seen_message, seen_mover, Seen, Source};
 use crate::view::View;
 use intervade::decide::{Buffers, SecondaryResult};
-use intervade::secondary::{SensedState, Waypoint};
+use intervade::secondary::SensedState;
 use intervade::{Agent, AgentState, Command, CommandBox, Limits, Strategy};
 
 /// What a robot has received and knows of its surroundings. Anything may be listed, near or
@@ -28,6 +29,13 @@ pub struct Surroundings<'a> {
     pub movers: &'a [Mover],
     /// Static obstacles.
     pub obstacles: &'a [Obstacle],
+}
+
+/// A robot's own state at a decision's time and its neighbourhood: what its decision reads
+/// besides the messages (which the façade's rounds update).
+pub(crate) struct Sight {
+    pub(crate) own: SensedState,
+    pub(crate) near: Near,
 }
 
 /// A cooperative robot: its id, body, limits, target and the swarm's settings.
@@ -86,22 +94,28 @@ impl Robot {
     /// The ids of the cooperative neighbours of higher priority that it waits for before
     /// deciding at `now`: within the interaction range, with a message of now and no command.
     pub fn waiting_for(&self, own: &Measured, around: &Surroundings, now: f64) -> Result<Vec<Id>, SwarmError> {
+        let sight = self.checked_sight(own, around, now)?;
+        let view = self.view(&sight, now, around.messages, around.movers, around.obstacles);
+        Ok(self.waiting_in(&view).into_iter().map(|m| around.messages[m].id).collect())
+    }
+
+    /// As [`Robot::waiting_for`], from a view: indices into `view.messages`.
+    pub(crate) fn waiting_in(&self, view: &View) -> Vec<usize> {
         if !self.config.method.is_interval() {
             // The other methods do not read shared commands: nobody waits.
-            return Ok(Vec::new());
+            return Vec::new();
         }
-        let view = self.view(own, around, now)?;
-        let priority = self.priority(now);
+        let priority = self.priority(view.now);
         let mut out = Vec::new();
         for &k in &view.near.interacting {
-            if let Source::Message(m) = view.seen[k].source {
-                let m = &view.messages[m];
-                if m.is_fresh(now) && m.command.is_none() && m.outranks(priority, self.id) {
-                    out.push(m.id);
+            if let Source::Message(m) = view.near.seen[k].source {
+                let msg = &view.messages[m];
+                if msg.is_fresh(view.now) && msg.command.is_none() && msg.outranks(priority, self.id) {
+                    out.push(m);
                 }
             }
         }
-        Ok(out)
+        out
     }
 
     /// Decides at `now` from its own state and its surroundings: the decision and the message
@@ -127,9 +141,17 @@ impl Robot {
         assume_yield: bool,
     ) -> Result<(AgentDecision, Message), SwarmError> {
         let started = std::time::Instant::now();
-        let view = self.view(own, around, now)?;
-        let priority = self.priority(now);
-        let agent = self.core_agent(&view)?;
+        let sight = self.checked_sight(own, around, now)?;
+        let view = self.view(&sight, now, around.messages, around.movers, around.obstacles);
+        let mut out = self.decide_view(&view, assume_yield)?;
+        out.0.micros = (started.elapsed().as_secs_f64() * 1e6) as f32;
+        Ok(out)
+    }
+
+    /// The decision from a view (its `micros` left 0 for the caller to time).
+    pub(crate) fn decide_view(&self, view: &View, assume_yield: bool) -> Result<(AgentDecision, Message), SwarmError> {
+        let priority = self.priority(view.now);
+        let agent = self.core_agent(view)?;
         let dt = self.config.dt;
         let mut decision = AgentDecision {
             id: self.id,
@@ -144,11 +166,11 @@ impl Robot {
         };
         match self.config.method {
             MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving => {
-                self.prove(&view, &agent, priority, assume_yield, around.movers, &mut decision)?;
+                self.prove(view, &agent, priority, assume_yield, &mut decision)?;
             }
-            MethodKind::Orca => decision.command = clamp_velocity(&agent, crate::orca::velocity(&view, 0.0), dt),
+            MethodKind::Orca => decision.command = clamp_velocity(&agent, crate::orca::velocity(view, 0.0), dt),
             MethodKind::PotentialField => {
-                decision.command = clamp_velocity(&agent, crate::potential::velocity(&view), dt);
+                decision.command = clamp_velocity(&agent, crate::potential::velocity(view), dt);
             }
             MethodKind::Straight => decision.command = clamp_velocity(&agent, view.preferred.velocity(), dt),
         }
@@ -157,11 +179,10 @@ impl Robot {
             priority,
             radius: self.radius,
             limits: self.limits,
-            state: Measured { time: now, state: view.own },
+            state: Measured { time: view.now, state: view.own },
             command: Some(decision.command),
             continuation: self.config.interval.continuation,
         };
-        decision.micros = (started.elapsed().as_secs_f64() * 1e6) as f32;
         Ok((decision, message))
     }
 
@@ -172,17 +193,10 @@ impl Robot {
         agent: &Agent,
         priority: u64,
         assume_yield: bool,
-        movers: &[Mover],
         decision: &mut AgentDecision,
     ) -> Result<(), SwarmError> {
         let c = &self.config;
-        let paths: Vec<Vec<Waypoint>> = movers
-            .iter()
-            .map(|m| match &m.motion {
-                MoverMotion::Waypoints { points, .. } => relative_path(points, view.now, c.horizon),
-                _ => Vec::new(),
-            })
-            .collect();
+        let paths = crate::secondaries::paths(view);
         let mut config = c.core();
         let spread = half_diagonal(&view.own.position);
         if spread > 0.0 {
@@ -200,7 +214,7 @@ impl Robot {
         let cost = look_ahead.as_ref().map(|a| move |x: &Command| a.cost(x));
         let cost = cost.as_ref().map(|f| f as &dyn Fn(&Command) -> f64);
         let (secondaries, against) =
-            crate::secondaries::secondaries(view, priority, assume_yield, &paths, movers, c.interval.buffer)?;
+            crate::secondaries::secondaries(view, priority, assume_yield, &paths, c.interval.buffer)?;
         let n = secondaries.len();
         let boxes = if c.method == MethodKind::Paving { c.interval.max_boxes } else { 0 };
         let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
@@ -212,7 +226,7 @@ impl Robot {
             .map_err(|e| SwarmError::core(&field(), e))?;
         let mut tests = d.tests;
         if d.fallback.is_some() && c.interval.buffer > 0.0 {
-            let (secondaries, _) = crate::secondaries::secondaries(view, priority, assume_yield, &paths, movers, 0.0)?;
+            let (secondaries, _) = crate::secondaries::secondaries(view, priority, assume_yield, &paths, 0.0)?;
             let buffers =
                 Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
             d = intervade::decide_with(agent, &preferred, &secondaries, &config, buffers, cost)
@@ -227,8 +241,8 @@ impl Robot {
         Ok(())
     }
 
-    /// What the robot makes of its surroundings at `now`.
-    fn view<'a>(&'a self, own: &Measured, around: &Surroundings<'a>, now: f64) -> Result<View<'a>, SwarmError> {
+    /// What the robot makes of its surroundings at `now`, every input checked first.
+    fn checked_sight(&self, own: &Measured, around: &Surroundings, now: f64) -> Result<Sight, SwarmError> {
         crate::config_check::finite("now", now)?;
         own.validate("state")?;
         // What was received is checked like what is added to a swarm: a corrupt message is
@@ -242,26 +256,54 @@ impl Robot {
         for (k, o) in around.obstacles.iter().enumerate() {
             o.validate("").map_err(|e| e.under(&format!("obstacles[{k}]")))?;
         }
-        let c = &self.config;
+        let dt = self.config.dt;
+        let messages = around.messages.iter().enumerate().filter(|(_, m)| m.id != self.id);
+        let candidates: Vec<Seen> = messages
+            .map(|(k, m)| seen_message(k, m, now))
+            .chain(around.movers.iter().enumerate().map(|(k, m)| seen_mover(k, m, now, dt)))
+            .collect();
+        Ok(self.sight(own, now, &candidates, around.obstacles))
+    }
+
+    /// Its own state at `now` and its neighbourhood among `candidates` (checked inputs; any
+    /// superset of what matters, in any order).
+    pub(crate) fn sight<'s>(
+        &self,
+        own: &Measured,
+        now: f64,
+        candidates: impl IntoIterator<Item = &'s Seen>,
+        obstacles: &[Obstacle],
+    ) -> Sight {
         let state = own.aged(now, &self.limits, self.limits.speed_max);
-        let mut seen: Vec<Seen> = Vec::with_capacity(around.messages.len() + around.movers.len());
-        for (k, m) in around.messages.iter().enumerate().filter(|(_, m)| m.id != self.id) {
-            seen.push(seen_message(k, m, now));
-        }
-        for (k, m) in around.movers.iter().enumerate() {
-            seen.push(seen_mover(k, m, now, c.dt));
-        }
-        let me = Me {
+        let me = self.me(&state);
+        Sight { own: state, near: neighbourhood(&self.config, &me, candidates, obstacles) }
+    }
+
+    /// The robot as its broad phase sees it, in `state` (its own, now).
+    pub(crate) fn me(&self, state: &SensedState) -> Me {
+        Me {
             radius: self.radius,
             speed_bound: self.limits.speed_max,
             position_box: state.position,
             spread: half_diagonal(&state.position),
-        };
-        let near = neighbourhood(c, &me, &seen, around.obstacles);
+        }
+    }
+
+    /// The view of one decision: its sight, with what the seen entries' sources index.
+    pub(crate) fn view<'a>(
+        &'a self,
+        sight: &'a Sight,
+        now: f64,
+        messages: &'a [Message],
+        movers: &'a [Mover],
+        obstacles: &'a [Obstacle],
+    ) -> View<'a> {
+        let c = &self.config;
+        let state = sight.own;
         let centre = state.position.mid();
         let heading = (state.yaw.mid(), state.pitch.mid());
         let preferred = crate::preferred::preferred(&self.target, centre, heading, &self.limits, c.dt);
-        Ok(View {
+        View {
             config: c,
             now,
             tick: tick(now, c.dt),
@@ -270,12 +312,12 @@ impl Robot {
             limits: self.limits,
             own: state,
             centre,
-            messages: around.messages,
-            obstacles: around.obstacles,
-            seen,
-            near,
+            messages,
+            movers,
+            obstacles,
+            near: &sight.near,
             preferred,
-        })
+        }
     }
 
     /// The core's agent: the centre of its state, with limits narrowed so that every command

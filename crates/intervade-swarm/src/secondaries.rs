@@ -8,7 +8,7 @@ use crate::error::SwarmError;
 use crate::margin::pair_margin;
 use crate::message::Message;
 use crate::near::box_distance;
-use crate::seen::{message_state, Source};
+use crate::seen::{message_state, relative_path, Source};
 use crate::view::View;
 use intervade::secondary::{ConstantVelocity, Cooperative, Motion, RandomMover, Waypoint, Waypoints};
 use intervade::{Command, Continuation, Secondary};
@@ -37,22 +37,34 @@ fn braking(mover: &RandomMover) -> Command {
     Command::new(speed, s.yaw.mid(), s.pitch.mid())
 }
 
+/// The relative paths (core time, 0 = now) of the interacting movers that follow waypoints,
+/// one per interacting entry (empty for the others): what their secondaries borrow.
+pub(crate) fn paths(view: &View) -> Vec<Vec<Waypoint>> {
+    let path = |&k: &usize| match view.near.seen[k].source {
+        Source::Mover(j) => match &view.movers[j].motion {
+            MoverMotion::Waypoints { points, .. } => relative_path(points, view.now, view.config.horizon),
+            _ => Vec::new(),
+        },
+        Source::Message(_) => Vec::new(),
+    };
+    view.near.interacting.iter().map(path).collect()
+}
+
 /// The secondaries of a decision (with margins from `buffer`) and how each was modelled.
-/// `paths[k]`: the relative path of mover `k` when it follows waypoints.
+/// `paths`: from [`paths`].
 pub(crate) fn secondaries<'p>(
     view: &View,
     priority: u64,
     assume_yield: bool,
     paths: &'p [Vec<Waypoint>],
-    movers: &[crate::Mover],
     buffer: f64,
 ) -> Result<(Vec<Secondary<'p>>, Vec<Against>), SwarmError> {
     let c = view.config;
     let mut out = Vec::with_capacity(view.near.interacting.len() + view.near.obstacles.len());
     let mut against = Vec::with_capacity(out.capacity());
     let scale = view.centre.norm();
-    for &k in &view.near.interacting {
-        let s = &view.seen[k];
+    for (i, &k) in view.near.interacting.iter().enumerate() {
+        let s = &view.near.seen[k];
         let gap = box_distance(&s.position_box, &view.own.position) - s.radius - view.radius;
         let radius = s.radius + pair_margin(gap, scale, buffer);
         let (motion, model) = match s.source {
@@ -71,7 +83,7 @@ pub(crate) fn secondaries<'p>(
                 };
                 (motion, model)
             }
-            Source::Mover(j) => match &movers[j].motion {
+            Source::Mover(j) => match &view.movers[j].motion {
                 MoverMotion::Random { state, limits } => {
                     let state = state.aged(view.now, limits, limits.speed_max);
                     (Motion::Random(RandomMover { state, limits: *limits, dt: c.dt }), Model::Random)
@@ -81,7 +93,7 @@ pub(crate) fn secondaries<'p>(
                     (Motion::ConstantVelocity(cv), Model::ConstantVelocity)
                 }
                 MoverMotion::Waypoints { tolerance, .. } => {
-                    let w = Waypoints::new(&paths[j], *tolerance).map_err(|e| SwarmError::core(&field(s.id), e))?;
+                    let w = Waypoints::new(&paths[i], *tolerance).map_err(|e| SwarmError::core(&field(s.id), e))?;
                     (Motion::Waypoints(w), Model::Waypoints)
                 }
             },

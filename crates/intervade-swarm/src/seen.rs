@@ -2,20 +2,22 @@
 //! with its point estimates (for ORCA and the choice) and its sound box (for the proof).
 
 use crate::entity::{Id, Mover, MoverMotion};
-use crate::measured::widen_box;
+use crate::measured::{half_diagonal, widen_box};
 use crate::message::Message;
 use intervade::secondary::{SensedState, Waypoint};
 use intervade::{IBox3, Vec3};
 
 /// A mover or a cooperative neighbour, as seen at `now`.
+#[derive(Clone, Copy, Debug)]
 pub(crate) struct Seen {
     pub(crate) id: Id,
     pub(crate) source: Source,
     pub(crate) radius: f64,
     /// Greatest speed it can have (its limits, or its known motion).
     pub(crate) speed_bound: f64,
-    /// Box of its position now (sound).
+    /// Box of its position now (sound), and its half-diagonal.
     pub(crate) position_box: IBox3,
+    pub(crate) spread: f64,
     /// Point estimates of its position and velocity now.
     pub(crate) position: Vec3,
     pub(crate) velocity: Vec3,
@@ -35,12 +37,14 @@ pub(crate) fn message_state(m: &Message, now: f64) -> SensedState {
 
 pub(crate) fn seen_message(k: usize, m: &Message, now: f64) -> Seen {
     let (position, velocity) = m.state.estimate(now);
+    let position_box = message_state(m, now).position;
     Seen {
         id: m.id,
         source: Source::Message(k),
         radius: m.radius,
         speed_bound: m.limits.speed_max,
-        position_box: message_state(m, now).position,
+        position_box,
+        spread: half_diagonal(&position_box),
         position,
         velocity,
     }
@@ -66,7 +70,8 @@ pub(crate) fn seen_mover(k: usize, m: &Mover, now: f64, dt: f64) -> Seen {
             (top, widen_box(IBox3::point(p), *tolerance), p, v)
         }
     };
-    Seen { id: m.id, source: Source::Mover(k), radius: m.radius, speed_bound, position_box, position, velocity }
+    let spread = half_diagonal(&position_box);
+    Seen { id: m.id, source: Source::Mover(k), radius: m.radius, speed_bound, position_box, spread, position, velocity }
 }
 
 /// Position on a piecewise-linear path at `t` (still before the first point and after the last).

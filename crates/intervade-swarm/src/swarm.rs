@@ -12,8 +12,8 @@ use crate::error::SwarmError;
 use crate::grid::Grid;
 use crate::measured::{half_diagonal, Measured};
 use crate::message::Message;
-use crate::near::{pair_reach, Me};
-use crate::robot::{check_target, Robot, Surroundings};
+use crate::near::{pair_reach, Gather, Me};
+use crate::robot::{check_target, Robot, Sight};
 use crate::seen::{seen_message, seen_mover, Seen};
 use intervade::secondary::Obstacle as Shape;
 use intervade::Limits;
@@ -177,27 +177,22 @@ impl Swarm {
         crate::config_check::finite("now", now)?;
         let members: Vec<&Member> =
             self.entities.iter().filter_map(|e| if let Entity::Agent(m) = e { Some(&**m) } else { None }).collect();
-        let movers: Vec<&Mover> =
-            self.entities.iter().filter_map(|e| if let Entity::Mover(m) = e { Some(m) } else { None }).collect();
+        let movers: Vec<Mover> = self
+            .entities
+            .iter()
+            .filter_map(|e| if let Entity::Mover(m) = e { Some(m.clone()) } else { None })
+            .collect();
         let obstacles: Vec<Obstacle> =
             self.entities.iter().filter_map(|e| if let Entity::Obstacle(o) = e { Some(*o) } else { None }).collect();
         let c = &self.config;
+        // Everything here was checked when it was added or set: no per-decision checks.
         let mut board: Vec<Message> = members.iter().map(|m| m.robot.announce(&m.state)).collect();
-        let candidates = broad_phase(c, &members, &board, &movers, now);
-        let own: Vec<Measured> = members.iter().map(|m| m.state).collect();
-        let around = |board: &[Message], k: usize| -> (Vec<Message>, Vec<Mover>) {
-            let (msgs, movs) = &candidates[k];
-            (msgs.iter().map(|&j| board[j]).collect(), movs.iter().map(|&j| movers[j].clone()).collect())
-        };
+        let (sights, sight_micros) = broad_phase(c, &members, &board, &movers, &obstacles, now);
         let waiting: Vec<Vec<usize>> = (0..members.len())
             .into_par_iter()
             .map(|k| {
-                let (msgs, movs) = around(&board, k);
-                let s = Surroundings { messages: &msgs, movers: &movs, obstacles: &obstacles };
-                let ids = members[k].robot.waiting_for(&own[k], &s, now).unwrap_or_default();
-                ids.iter()
-                    .filter_map(|id| candidates[k].0.iter().copied().find(|&j| members[j].robot.id == *id))
-                    .collect()
+                let view = members[k].robot.view(&sights[k], now, &board, &movers, &obstacles);
+                members[k].robot.waiting_in(&view)
             })
             .collect();
         let yielding = c.undecided == UndecidedModel::Yield;
@@ -207,9 +202,15 @@ impl Swarm {
             &waiting,
             c.max_rounds,
             |board, k, last| {
-                let (msgs, movs) = around(board, k);
-                let s = Surroundings { messages: &msgs, movers: &movs, obstacles: &obstacles };
-                members[k].robot.decide_in_round(&own[k], &s, now, yielding && !last)
+                let started = std::time::Instant::now();
+                let robot = &members[k].robot;
+                let view = robot.view(&sights[k], now, board, &movers, &obstacles);
+                let mut out = robot.decide_view(&view, yielding && !last);
+                if let Ok((d, _)) = &mut out {
+                    // Its own work: its neighbourhood and its decision.
+                    d.micros = sight_micros[k] + (started.elapsed().as_secs_f64() * 1e6) as f32;
+                }
+                out
             },
             |board, k, out| match out {
                 Ok((d, m)) => {
@@ -249,20 +250,22 @@ fn check_mover(mover: &Mover, dt: f64) -> Result<(), SwarmError> {
     Ok(())
 }
 
-/// Per agent, the agents and movers its broad phase may keep: those in the grid cells
-/// around it, a superset of every pair that can interact or be within sensing range.
+/// Per agent, its sight: its neighbourhood among the agents and movers in the grid cells
+/// around it (a superset of every pair that can interact or be within sensing range), and
+/// the time it took (µs). Each message and mover is seen once, for everyone.
 fn broad_phase(
     c: &SwarmConfig,
     members: &[&Member],
     board: &[Message],
-    movers: &[&Mover],
+    movers: &[Mover],
+    obstacles: &[Obstacle],
     now: f64,
-) -> Vec<(Vec<usize>, Vec<usize>)> {
+) -> (Vec<Sight>, Vec<f32>) {
     let seen: Vec<Seen> = board
-        .iter()
+        .par_iter()
         .enumerate()
         .map(|(k, m)| seen_message(k, m, now))
-        .chain(movers.iter().enumerate().map(|(k, m)| seen_mover(k, m, now, c.dt)))
+        .chain(movers.par_iter().enumerate().map(|(k, m)| seen_mover(k, m, now, c.dt)))
         .collect();
     let points: Vec<_> = seen.iter().map(|s| s.position_box.mid()).collect();
     let fold = |f: fn(&Seen) -> f64| seen.iter().map(f).fold(0.0, f64::max);
@@ -277,26 +280,33 @@ fn broad_phase(
             spread: half_diagonal(&seen[k].position_box),
         }
     };
-    // Estimates farther apart than this are neither interacting nor within sensing range.
-    let query =
-        |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max).max(c.sensing_range) * (1.0 + 1e-9);
-    let widest = (0..members.len()).map(|k| query(&me(k))).fold(c.sensing_range, f64::max);
-    let grid = Grid::build(&points, 0..points.len(), widest);
-    let n = members.len();
-    (0..n)
+    // Estimates farther apart than this are not interacting.
+    let interaction = |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max) * (1.0 + 1e-9);
+    let widest = (0..members.len()).map(|k| interaction(&me(k))).fold(0.0, f64::max);
+    // Cells of the widest interaction range, and at least a quarter of the sensing range (at
+    // most four rings to cover it).
+    let grid = Grid::build(&points, 0..points.len(), widest.max(c.sensing_range / 4.0));
+    (0..members.len())
         .into_par_iter()
         .map(|k| {
-            let (mut msgs, mut movs) = (Vec::new(), Vec::new());
-            let radius = query(&me(k));
-            grid.for_each_near(points[k], radius, |j| {
-                if j == k || (points[j] - points[k]).norm() > radius {
-                } else if j < n {
-                    msgs.push(j);
-                } else {
-                    movs.push(j - n);
-                }
-            });
-            (msgs, movs)
+            let started = std::time::Instant::now();
+            let robot = &members[k].robot;
+            let own = members[k].state.aged(now, &robot.limits, robot.limits.speed_max);
+            let me = robot.me(&own);
+            let reach = interaction(&me);
+            let mut gather = Gather::new(c, &me);
+            grid.for_each_by_rings(
+                points[k],
+                &mut gather,
+                |g, j| {
+                    if j != k {
+                        g.offer(&seen[j]);
+                    }
+                },
+                |g, bound| !g.is_complete_beyond(bound, reach),
+            );
+            let sight = Sight { own, near: gather.finish(obstacles) };
+            (sight, (started.elapsed().as_secs_f64() * 1e6) as f32)
         })
-        .collect()
+        .unzip()
 }

@@ -2,10 +2,10 @@
 //! neighbourhood (shared by the proof, ORCA's proposal, the potential field and the choice).
 
 use crate::config::SwarmConfig;
-use crate::entity::{Id, Obstacle};
+use crate::entity::{Id, Mover, Obstacle};
 use crate::message::Message;
 use crate::near::Near;
-use crate::seen::{Seen, Source};
+use crate::seen::Source;
 use intervade::secondary::SensedState;
 use intervade::{Command, Limits, Vec3};
 
@@ -20,10 +20,11 @@ pub(crate) struct View<'a> {
     /// Its own state now (boxes), and the centre of its position box.
     pub(crate) own: SensedState,
     pub(crate) centre: Vec3,
+    /// What the seen entries' sources index.
     pub(crate) messages: &'a [Message],
+    pub(crate) movers: &'a [Mover],
     pub(crate) obstacles: &'a [Obstacle],
-    pub(crate) seen: Vec<Seen>,
-    pub(crate) near: Near,
+    pub(crate) near: &'a Near,
     pub(crate) preferred: Command,
 }
 
@@ -33,14 +34,14 @@ impl View<'_> {
         crate::measured::central_velocity(&self.own)
     }
 
-    /// Whether seen entry `k` is a cooperative neighbour (it sent messages).
+    /// Whether kept entry `k` is a cooperative neighbour (it sent messages).
     pub(crate) fn is_cooperative(&self, k: usize) -> bool {
-        matches!(self.seen[k].source, Source::Message(_))
+        matches!(self.near.seen[k].source, Source::Message(_))
     }
 
-    /// The command seen entry `k` shared for this step, if any.
+    /// The command kept entry `k` shared for this step, if any.
     pub(crate) fn shared(&self, k: usize) -> Option<Command> {
-        match self.seen[k].source {
+        match self.near.seen[k].source {
             Source::Message(m) => self.messages[m].command.filter(|_| self.messages[m].is_fresh(self.now)),
             Source::Mover(_) => None,
         }
