@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# Fuzzes the decision, scenario and swarm entry points with cargo-fuzz (libFuzzer, nightly,
-# AddressSanitizer), each for a fixed number of executions, and prints per target the
-# executions, crashes (panics, sanitizer reports), timeouts (> 1 s) and out-of-memory.
+# Fuzzes the decision, scenario and swarm entry points and the C ABI (c_abi: raw bytes into
+# every struct of crates/intervade-c) with cargo-fuzz (libFuzzer, nightly, AddressSanitizer),
+# each for a fixed number of executions, and prints per target the executions, crashes
+# (panics, sanitizer reports), timeouts (> 1 s) and out-of-memory.
 #
 #   bash scripts/fuzz.sh                  # 10^6 executions per target (the documented run)
 #   bash scripts/fuzz.sh 20000 decision   # fewer, one target
 #   FUZZ_SECONDS=40 bash scripts/fuzz.sh  # a time budget per target instead (CI's slice)
+#   FUZZ_SECONDS=60 bash scripts/fuzz.sh 0 c_abi  # the same, one target (RUNS is then unused)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-1000000}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(decision scenario swarm)
+[ ${#targets[@]} -gt 0 ] || targets=(decision scenario swarm c_abi)
 
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal >/dev/null
 command -v cargo-fuzz >/dev/null 2>&1 || cargo install cargo-fuzz --locked >/dev/null

@@ -837,6 +837,24 @@ class Metrics:
     def wall_time_s(self) -> float:
         """Wall time of the run's steps (s)."""
     @property
+    def cpu_us_per_agent_step(self) -> float:
+        """What a user pays: the process's CPU time (all threads) per decision made (µs), the whole step but the accounting."""
+    @property
+    def cpu_us_broad_phase(self) -> float:
+        """CPU µs per decision in the façade's broad phase."""
+    @property
+    def cpu_us_protocol(self) -> float:
+        """CPU µs per decision in the priority rounds' bookkeeping."""
+    @property
+    def cpu_us_decisions(self) -> float:
+        """CPU µs per decision in the decisions themselves."""
+    @property
+    def cpu_us_simulator(self) -> float:
+        """CPU µs per decision in the simulator's own work (sensing, moving, recording)."""
+    @property
+    def cpu_us_accounting(self) -> float:
+        """CPU µs per decision in the collision accounting (apart: a deployment does not pay it)."""
+    @property
     def neighbour_cap_hits(self) -> int:
         """Agent-steps whose neighbour list was capped."""
     @property
@@ -848,7 +866,7 @@ class Metrics:
     def to_dict(self) -> Dict[str, Any]:
         """Every field as a dict (the simulator's JSON keys)."""
     def without_timings(self) -> "Metrics":
-        """The metrics with the timing fields (median, p99, wall time) zeroed: what determinism
+        """The metrics with the timing fields (median, p99, wall time, CPU) zeroed: what determinism
         checks compare.
         """
     def __eq__(self, other: object) -> bool: ...

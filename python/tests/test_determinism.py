@@ -24,7 +24,17 @@ import intervade as iv
 pytestmark = pytest.mark.filterwarnings("ignore:.*starts in contact")
 
 #: The timing fields of the metrics (what `Metrics.without_timings` zeroes): left out, and only they.
-TIMING_FIELDS = ("us_per_agent_step_median", "us_per_agent_step_p99", "wall_time_s")
+TIMING_FIELDS = (
+    "us_per_agent_step_median",
+    "us_per_agent_step_p99",
+    "wall_time_s",
+    "cpu_us_per_agent_step",
+    "cpu_us_broad_phase",
+    "cpu_us_protocol",
+    "cpu_us_decisions",
+    "cpu_us_simulator",
+    "cpu_us_accounting",
+)
 #: The clock series, likewise.
 TIMING_SERIES = ("mean_decision_us", "wall_time_s")
 

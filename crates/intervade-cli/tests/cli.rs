@@ -471,7 +471,7 @@ fn simulate_json_and_method_override() {
     assert_eq!(out["method"], "straight");
 }
 
-const METRIC_KEYS: [&str; 14] = [
+const METRIC_KEYS: [&str; 17] = [
     "method",
     "scenario",
     "agents",
@@ -486,6 +486,9 @@ const METRIC_KEYS: [&str; 14] = [
     "us_per_agent_step_median",
     "us_per_agent_step_p99",
     "wall_time_s",
+    "cpu_us_per_agent_step",
+    "cpu_us_decisions",
+    "cpu_us_accounting",
 ];
 
 #[test]

@@ -15,7 +15,7 @@ const THREADS: [&str; 2] = ["1", "2"];
 
 /// The fields of `metrics.json` measured with a clock (`Metrics::without_timings` zeroes the
 /// same three): left out of the comparison, and only they.
-const TIMING_FIELDS: [&str; 3] = ["us_per_agent_step_median", "us_per_agent_step_p99", "wall_time_s"];
+const TIMING_FIELDS: [&str; 9] = intervade_sim::Metrics::TIMING_FIELDS;
 /// The clock columns of `series.csv`, likewise.
 const TIMING_COLUMNS: [&str; 2] = ["mean_decision_us", "wall_time_s"];
 

@@ -470,6 +470,24 @@ pub struct PyMetrics {
     /// Wall time of the run's steps (s).
     #[pyo3(get)]
     wall_time_s: f64,
+    /// What a user pays: the process's CPU time (all threads) per decision made (µs), the whole step but the accounting.
+    #[pyo3(get)]
+    cpu_us_per_agent_step: f64,
+    /// CPU µs per decision in the façade's broad phase.
+    #[pyo3(get)]
+    cpu_us_broad_phase: f64,
+    /// CPU µs per decision in the priority rounds' bookkeeping.
+    #[pyo3(get)]
+    cpu_us_protocol: f64,
+    /// CPU µs per decision in the decisions themselves.
+    #[pyo3(get)]
+    cpu_us_decisions: f64,
+    /// CPU µs per decision in the simulator's own work (sensing, moving, recording).
+    #[pyo3(get)]
+    cpu_us_simulator: f64,
+    /// CPU µs per decision in the collision accounting (apart: a deployment does not pay it).
+    #[pyo3(get)]
+    cpu_us_accounting: f64,
     /// Agent-steps whose neighbour list was capped.
     #[pyo3(get)]
     neighbour_cap_hits: usize,
@@ -501,6 +519,12 @@ impl From<Metrics> for PyMetrics {
             us_per_agent_step_median,
             us_per_agent_step_p99,
             wall_time_s,
+            cpu_us_per_agent_step,
+            cpu_us_broad_phase,
+            cpu_us_protocol,
+            cpu_us_decisions,
+            cpu_us_simulator,
+            cpu_us_accounting,
             neighbour_cap_hits,
             rounds_max,
             rounds_mean,
@@ -522,6 +546,12 @@ impl From<Metrics> for PyMetrics {
             us_per_agent_step_median,
             us_per_agent_step_p99,
             wall_time_s,
+            cpu_us_per_agent_step,
+            cpu_us_broad_phase,
+            cpu_us_protocol,
+            cpu_us_decisions,
+            cpu_us_simulator,
+            cpu_us_accounting,
             neighbour_cap_hits,
             rounds_max,
             rounds_mean,
@@ -536,7 +566,7 @@ impl PyMetrics {
         to_py(py, &serde_json::to_value(&self.inner).unwrap_or_default())
     }
 
-    /// The metrics with the timing fields (median, p99, wall time) zeroed: what determinism
+    /// The metrics with the timing fields (median, p99, wall time, CPU) zeroed: what determinism
     /// checks compare.
     fn without_timings(&self) -> Self {
         self.inner.without_timings().into()

@@ -33,6 +33,31 @@ pub(crate) struct Totals {
     pub(crate) decision_us: Vec<f32>,
     pub(crate) wall_time_s: f64,
     pub(crate) contacts: HashSet<(usize, usize)>,
+    /// CPU time by phase, summed over the steps.
+    pub(crate) cpu: StepCpu,
+    /// Decisions made (cooperative agent-steps).
+    pub(crate) agent_steps: usize,
+}
+
+/// CPU seconds of one step (or of all steps) by phase: the façade's three
+/// ([`intervade_swarm::PhaseCpu`]), the simulator's own work, and the accounting.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct StepCpu {
+    pub(crate) broad_phase_s: f64,
+    pub(crate) protocol_s: f64,
+    pub(crate) decisions_s: f64,
+    pub(crate) simulator_s: f64,
+    pub(crate) accounting_s: f64,
+}
+
+impl StepCpu {
+    pub(crate) fn add(&mut self, o: &StepCpu) {
+        self.broad_phase_s += o.broad_phase_s;
+        self.protocol_s += o.protocol_s;
+        self.decisions_s += o.decisions_s;
+        self.simulator_s += o.simulator_s;
+        self.accounting_s += o.accounting_s;
+    }
 }
 
 /// What one step's accounting found.
@@ -152,6 +177,9 @@ pub(crate) fn summarise(sim: &Simulation) -> Metrics {
         .collect();
     let mut us = t.decision_us.clone();
     let steps = sim.steps_done;
+    // µs per decision made.
+    let per = |s: f64| if t.agent_steps == 0 { 0.0 } else { s * 1e6 / t.agent_steps as f64 };
+    let c = &t.cpu;
     Metrics {
         method: sim.config.method.name().to_string(),
         scenario: sim.scenario.clone(),
@@ -168,6 +196,12 @@ pub(crate) fn summarise(sim: &Simulation) -> Metrics {
         us_per_agent_step_median: quantile(&mut us, 0.5),
         us_per_agent_step_p99: quantile(&mut us, 0.99),
         wall_time_s: t.wall_time_s,
+        cpu_us_per_agent_step: per(c.broad_phase_s + c.protocol_s + c.decisions_s + c.simulator_s),
+        cpu_us_broad_phase: per(c.broad_phase_s),
+        cpu_us_protocol: per(c.protocol_s),
+        cpu_us_decisions: per(c.decisions_s),
+        cpu_us_simulator: per(c.simulator_s),
+        cpu_us_accounting: per(c.accounting_s),
         neighbour_cap_hits: t.cap_hits,
         rounds_max: t.rounds_max,
         rounds_mean: if steps == 0 { 0.0 } else { t.rounds_sum as f64 / steps as f64 },

@@ -1,6 +1,6 @@
 //! Applying a step: everyone moves in a straight line, then the totals and series are updated.
 
-use crate::accounting::StepContacts;
+use crate::accounting::{StepContacts, StepCpu};
 use crate::error::SimError;
 use crate::simulation::{Simulation, StepReport};
 use crate::spec::{AgentKind, Path};
@@ -62,9 +62,12 @@ pub(crate) fn record(
     report: &StepReport,
     contacts: StepContacts,
     micros: Vec<f32>,
+    cpu: StepCpu,
     wall_time_s: f64,
 ) -> Result<StepReport, SimError> {
     let t = &mut sim.totals;
+    t.cpu.add(&cpu);
+    t.agent_steps += micros.len();
     t.collisions += report.collisions;
     t.violations += report.guarantee_violations;
     t.min_separation = match (t.min_separation, report.min_separation_ratio) {

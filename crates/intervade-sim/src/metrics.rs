@@ -41,6 +41,19 @@ pub struct Metrics {
     pub us_per_agent_step_p99: f64,
     /// Wall time of the run's steps (s).
     pub wall_time_s: f64,
+    /// What a user pays: the process's CPU time (all threads) per decision made (µs), over
+    /// the whole step but the accounting: the sum of the four below.
+    pub cpu_us_per_agent_step: f64,
+    /// The façade's broad phase (seeing every message and mover, each robot's neighbourhood).
+    pub cpu_us_broad_phase: f64,
+    /// The façade's priority rounds' bookkeeping.
+    pub cpu_us_protocol: f64,
+    /// The decisions themselves.
+    pub cpu_us_decisions: f64,
+    /// The simulator's own work: sensing, the scripted movers, moving everyone, recording.
+    pub cpu_us_simulator: f64,
+    /// The continuous-time collision accounting, apart: a deployment does not pay it.
+    pub cpu_us_accounting: f64,
     /// Agent-steps whose neighbour list was cut to `max_neighbours` (the farthest dropped).
     pub neighbour_cap_hits: usize,
     /// Most priority rounds used in one step (cooperative protocol; 1 for other methods).
@@ -50,11 +63,35 @@ pub struct Metrics {
 }
 
 impl Metrics {
-    /// The metrics without the timing fields (median, p99, wall time), which vary from run
-    /// to run: what determinism tests compare.
+    /// The metrics without the timing fields (median, p99, wall time, CPU), which vary from
+    /// run to run: what determinism tests compare.
     pub fn without_timings(&self) -> Metrics {
-        Metrics { us_per_agent_step_median: 0.0, us_per_agent_step_p99: 0.0, wall_time_s: 0.0, ..self.clone() }
+        Metrics {
+            us_per_agent_step_median: 0.0,
+            us_per_agent_step_p99: 0.0,
+            wall_time_s: 0.0,
+            cpu_us_per_agent_step: 0.0,
+            cpu_us_broad_phase: 0.0,
+            cpu_us_protocol: 0.0,
+            cpu_us_decisions: 0.0,
+            cpu_us_simulator: 0.0,
+            cpu_us_accounting: 0.0,
+            ..self.clone()
+        }
     }
+
+    /// The names of the timing fields, which [`Metrics::without_timings`] zeroes.
+    pub const TIMING_FIELDS: [&'static str; 9] = [
+        "us_per_agent_step_median",
+        "us_per_agent_step_p99",
+        "wall_time_s",
+        "cpu_us_per_agent_step",
+        "cpu_us_broad_phase",
+        "cpu_us_protocol",
+        "cpu_us_decisions",
+        "cpu_us_simulator",
+        "cpu_us_accounting",
+    ];
 }
 
 /// Per-step series, one entry per step, for plots.

@@ -78,8 +78,11 @@ fn pad(s: &str, width: usize) -> String {
     format!("{s}{}", " ".repeat(width.saturating_sub(n)))
 }
 
-/// Titles of the metrics table: the metrics of docs/design.md §7, µs per agent-step last.
-pub const METRICS_COLUMNS: [&str; 13] = [
+/// Titles of the metrics table: the metrics of docs/design.md §7, then the timings: the
+/// median and p99 of one decision's time, what a user pays (the process's CPU time per
+/// agent-step over the whole step but the accounting), of which the decisions, and the
+/// accounting's, apart.
+pub const METRICS_COLUMNS: [&str; 16] = [
     "method",
     "agents",
     "steps",
@@ -92,6 +95,9 @@ pub const METRICS_COLUMNS: [&str; 13] = [
     "empty free set",
     "µs/agent-step median",
     "µs/agent-step p99",
+    "CPU µs/agent-step",
+    "of it decisions",
+    "accounting CPU µs",
     "wall (s)",
 ];
 
@@ -100,7 +106,7 @@ fn opt(x: Option<f64>, digits: usize) -> String {
 }
 
 /// The cells of one run, in the order of [`METRICS_COLUMNS`].
-pub fn metrics_row(m: &Metrics) -> [String; 13] {
+pub fn metrics_row(m: &Metrics) -> [String; 16] {
     [
         m.method.clone(),
         m.agents.to_string(),
@@ -115,6 +121,9 @@ pub fn metrics_row(m: &Metrics) -> [String; 13] {
         m.empty_free_set_steps.to_string(),
         format!("{:.1}", m.us_per_agent_step_median),
         format!("{:.1}", m.us_per_agent_step_p99),
+        format!("{:.1}", m.cpu_us_per_agent_step),
+        format!("{:.1}", m.cpu_us_decisions),
+        format!("{:.1}", m.cpu_us_accounting),
         format!("{:.2}", m.wall_time_s),
     ]
 }
@@ -159,6 +168,12 @@ mod tests {
             us_per_agent_step_median: 12.34,
             us_per_agent_step_p99: 56.78,
             wall_time_s: 0.5,
+            cpu_us_per_agent_step: 20.04,
+            cpu_us_broad_phase: 3.0,
+            cpu_us_protocol: 1.0,
+            cpu_us_decisions: 15.55,
+            cpu_us_simulator: 0.49,
+            cpu_us_accounting: 7.25,
             neighbour_cap_hits: 0,
             rounds_max: 1,
             rounds_mean: 1.0,
@@ -169,14 +184,19 @@ mod tests {
     fn one_row_per_run_with_the_cell_formats() {
         let t = metrics_table(&[run("bisect", 4), run("straight", 0)]);
         assert_eq!(t.header(), METRICS_COLUMNS);
-        let expect = |cells: [&str; 13]| cells.map(String::from).to_vec();
+        let expect = |cells: [&str; 16]| cells.map(String::from).to_vec();
+        let timings = ["12.3", "56.8", "20.0", "15.6", "7.2", "0.50"];
+        let row = |head: [&str; 10]| {
+            let mut cells = [""; 16];
+            cells[..10].copy_from_slice(&head);
+            cells[10..].copy_from_slice(&timings);
+            expect(cells)
+        };
         assert_eq!(
             t.rows(),
             [
-                expect([
-                    "bisect", "4", "120", "0", "0", "1.235", "100.0%", "14.30", "1.046", "3", "12.3", "56.8", "0.50"
-                ]),
-                expect(["straight", "4", "120", "0", "0", "1.235", "0.0%", "-", "-", "3", "12.3", "56.8", "0.50"]),
+                row(["bisect", "4", "120", "0", "0", "1.235", "100.0%", "14.30", "1.046", "3"]),
+                row(["straight", "4", "120", "0", "0", "1.235", "0.0%", "-", "-", "3"]),
             ]
         );
         let md = t.markdown();

@@ -1,13 +1,14 @@
 //! One step (docs/design.md §7): every agent senses, decides, and all move in straight lines.
 
 use crate::accounting::check_step;
+use crate::accounting::StepCpu;
 use crate::config::SimConfig;
 use crate::error::SimError;
 use crate::rng::{stream, Purpose};
 use crate::simulation::{SimAgent, Simulation, StepReport};
 use crate::spec::{AgentKind, Path};
 use intervade::{Command, Vec3};
-use intervade_swarm::AgentDecision;
+use intervade_swarm::{process_cpu_seconds, AgentDecision};
 use rand::RngExt;
 use std::time::Instant;
 
@@ -51,12 +52,15 @@ fn scripted_command(c: &SimConfig, a: &SimAgent, step: usize, time: f64) -> Comm
 
 pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
     let started = Instant::now();
+    let cpu_start = process_cpu_seconds();
     let keep = sim.config.noise.delay_steps + 1;
     sim.history.push(sim.agents.iter().map(|a| a.state).collect(), keep);
     let c = &sim.config;
     let (step, time, dt) = (sim.steps_done, sim.time(), c.dt);
     crate::members::measure(&mut sim.swarm, c, &sim.agents, &sim.history, step, time)?;
+    let cpu_sensed = process_cpu_seconds();
     let outcome = sim.swarm.decide(time)?;
+    let cpu_decided = process_cpu_seconds();
     let mut decided: Vec<Option<&AgentDecision>> = vec![None; sim.agents.len()];
     for d in &outcome.decisions {
         decided[d.id as usize] = Some(d);
@@ -76,7 +80,9 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         })
         .collect();
     let proved: Vec<bool> = decided.iter().map(|d| d.is_some_and(|d| d.proved_free)).collect();
+    let cpu_moving = process_cpu_seconds();
     let contacts = check_step(&sim.agents, &velocity, &decided, dt, &sim.totals.contacts);
+    let cpu_accounted = process_cpu_seconds();
     let report = StepReport {
         step,
         time: time + dt,
@@ -89,6 +95,20 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         wall_time_s: 0.0,
     };
     let micros: Vec<f32> = outcome.decisions.iter().map(|d| d.micros).collect();
+    let phases = outcome.cpu;
     crate::advance::advance(sim, &commands, &velocity, &proved);
-    crate::advance::record(sim, &report, contacts, micros, started.elapsed().as_secs_f64())
+    let decide_s = cpu_decided - cpu_sensed;
+    let cpu = StepCpu {
+        broad_phase_s: phases.broad_phase_s,
+        protocol_s: phases.protocol_s,
+        decisions_s: phases.decisions_s,
+        // Sensing, the commands of the scripted movers, moving everyone, and what of
+        // `decide` is outside its phases (collecting the entities).
+        simulator_s: (cpu_sensed - cpu_start)
+            + (cpu_moving - cpu_decided)
+            + (process_cpu_seconds() - cpu_accounted)
+            + (decide_s - phases.broad_phase_s - phases.protocol_s - phases.decisions_s).max(0.0),
+        accounting_s: cpu_accounted - cpu_moving,
+    };
+    crate::advance::record(sim, &report, contacts, micros, cpu, started.elapsed().as_secs_f64())
 }

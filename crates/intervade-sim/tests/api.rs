@@ -80,6 +80,12 @@ fn metrics_json_keys_are_the_documented_ones() {
         "us_per_agent_step_median",
         "us_per_agent_step_p99",
         "wall_time_s",
+        "cpu_us_per_agent_step",
+        "cpu_us_broad_phase",
+        "cpu_us_protocol",
+        "cpu_us_decisions",
+        "cpu_us_simulator",
+        "cpu_us_accounting",
         "neighbour_cap_hits",
     ] {
         assert!(json.get(key).is_some(), "missing {key}");

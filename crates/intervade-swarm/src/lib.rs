@@ -30,9 +30,11 @@ extern crate alloc;
 mod anticipation;
 mod config;
 mod config_check;
+mod cpu;
 mod decision;
 mod entity;
 mod error;
+mod gather;
 pub mod grid;
 mod limits;
 mod margin;
@@ -55,6 +57,7 @@ pub use config_check::{
     finite, length, non_negative, positive, speed, time, velocity, MAX_HORIZON_STEPS, MAX_LENGTH, MAX_SPEED, MAX_TIME,
     MEASURED, MIN_TIME,
 };
+pub use cpu::{process_cpu_seconds, PhaseCpu};
 pub use decision::{Against, AgentDecision, Model};
 pub use entity::{Id, Mover, MoverMotion, Obstacle, Target, TimedPoint};
 pub use error::SwarmError;

@@ -8,8 +8,9 @@
 
 use crate::config::{MethodKind, SwarmConfig};
 use crate::entity::Obstacle;
+use crate::gather::Gather;
 use crate::seen::Seen;
-use intervade::{IBox3, Vec3};
+use intervade::IBox3;
 
 /// Slack for rounding in the distance filters (m).
 pub(crate) const SLACK: f64 = 1e-6;
@@ -63,92 +64,4 @@ pub(crate) fn neighbourhood<'s>(
     let mut gather = Gather::new(c, me);
     candidates.into_iter().for_each(|s| gather.offer(s));
     gather.finish(obstacles)
-}
-
-/// A neighbourhood being gathered from candidates offered nearest-first in rough order (a
-/// grid's rings), which can say when the rest cannot change it.
-pub(crate) struct Gather<'a, 's> {
-    c: &'a SwarmConfig,
-    me: &'a Me,
-    centre: Vec3,
-    /// |centre|: the magnitude the rounding of the estimates' distances scales with.
-    scale: f64,
-    /// (distance of the estimates, id, interacting, seen): references, copied once kept.
-    found: Vec<(f64, u64, bool, &'s Seen)>,
-}
-
-impl<'a, 's> Gather<'a, 's> {
-    pub(crate) fn new(c: &'a SwarmConfig, me: &'a Me) -> Self {
-        let centre = me.position_box.mid();
-        Self { c, me, centre, scale: centre.norm(), found: Vec::new() }
-    }
-
-    /// Takes `s` if it is interacting or within the sensing range.
-    pub(crate) fn offer(&mut self, s: &'s Seen) {
-        let (c, me) = (self.c, self.me);
-        let d = (s.position_box.mid() - self.centre).norm();
-        let reach = pair_reach(c, me, s.radius, s.speed_bound);
-        // A cheap test first (most candidates are far): the boxes are at least d − spreads
-        // apart, up to the rounding of d and of the centres (relative 1e-12 covers it).
-        let tolerance = SLACK + 1e-12 * (self.scale + d);
-        let interacting =
-            d - me.spread - s.spread <= reach + tolerance && box_distance(&me.position_box, &s.position_box) <= reach;
-        if interacting || d <= c.sensing_range {
-            self.found.push((d, s.id, interacting, s));
-        }
-    }
-
-    /// Whether candidates whose estimates are farther than `bound` cannot change the
-    /// neighbourhood, when none is interacting beyond `interaction` (m): `bound` is past
-    /// `interaction`, and past the sensing range or the farthest of the nearest
-    /// `max_neighbours` found.
-    pub(crate) fn is_complete_beyond(&self, bound: f64, interaction: f64) -> bool {
-        // (A NaN bound is never complete.)
-        if bound.partial_cmp(&interaction) != Some(core::cmp::Ordering::Greater) {
-            return false;
-        }
-        let k = self.c.max_neighbours;
-        if bound > self.c.sensing_range || k == 0 {
-            return true;
-        }
-        if self.found.len() < k {
-            return false;
-        }
-        let mut d: Vec<f64> = self.found.iter().map(|f| f.0).collect();
-        let (_, kth, _) = d.select_nth_unstable_by(k - 1, f64::total_cmp);
-        *kth < bound
-    }
-
-    /// The nearest `max_neighbours` by (distance, id), and the obstacles near.
-    pub(crate) fn finish(mut self, obstacles: &[Obstacle]) -> Near {
-        let (c, me, centre) = (self.c, self.me, self.centre);
-        let found = &mut self.found;
-        // (distance, id) is a total order (ids are unique): the nearest `max_neighbours` are
-        // selected in linear time, then only they are sorted.
-        let order = |x: &(f64, u64, bool, &Seen), y: &(f64, u64, bool, &Seen)| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1));
-        let mut capped = false;
-        if found.len() > c.max_neighbours {
-            found.select_nth_unstable_by(c.max_neighbours, order);
-            capped = found[c.max_neighbours..].iter().any(|f| f.2);
-            found.truncate(c.max_neighbours);
-        }
-        found.sort_unstable_by(order);
-        let reach = (me.radius + c.margin + me.speed_bound * c.horizon + SLACK).max(c.sensing_range);
-        let extra = if c.method == MethodKind::PotentialField { c.potential.range } else { 0.0 };
-        let mut near_obstacles: Vec<(f64, u64, usize)> = obstacles
-            .iter()
-            .enumerate()
-            .filter_map(|(k, o)| {
-                let d = o.surface_distance(centre) - me.spread;
-                (d <= reach.max(me.radius + extra)).then_some((d, o.id, k))
-            })
-            .collect();
-        near_obstacles.sort_by_key(|x| x.1);
-        Near {
-            interacting: found.iter().enumerate().filter(|(_, f)| f.2).map(|(k, _)| k).collect(),
-            seen: self.found.into_iter().map(|f| *f.3).collect(),
-            obstacles: near_obstacles.into_iter().map(|o| o.2).collect(),
-            capped,
-        }
-    }
 }

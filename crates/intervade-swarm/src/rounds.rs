@@ -9,28 +9,30 @@ use rayon::prelude::*;
 /// Runs the rounds over agents `0..n`. `waiting[k]`: the agents `k` waits for.
 /// `decide(board, k, last)` decides agent `k` from what was published on `board`;
 /// `publish(board, k, out)` makes its outcome visible to the next rounds. Returns the round
-/// of each agent and the rounds used.
+/// of each agent, the rounds used and the CPU seconds spent in `decide`.
 pub(crate) fn rounds<B: Sync, T: Send>(
     board: &mut B,
     waiting: &[Vec<usize>],
     max_rounds: usize,
     decide: impl Fn(&B, usize, bool) -> T + Sync,
     mut publish: impl FnMut(&mut B, usize, T),
-) -> (Vec<usize>, usize) {
+) -> (Vec<usize>, usize, f64) {
     let n = waiting.len();
     let mut done = vec![false; n];
     let mut round_of = vec![0; n];
     let mut pending: Vec<usize> = (0..n).collect();
-    let mut used = 0;
+    let (mut used, mut cpu) = (0, 0.0);
     while !pending.is_empty() {
         used += 1;
         let last = used >= max_rounds;
         let (ready, rest): (Vec<usize>, Vec<usize>) =
             pending.iter().partition(|&&k| last || waiting[k].iter().all(|&j| done[j]));
+        let started = crate::cpu::process_cpu_seconds();
         let decided: Vec<T> = {
             let board = &*board;
             ready.par_iter().map(|&k| decide(board, k, last)).collect()
         };
+        cpu += crate::cpu::process_cpu_seconds() - started;
         for (k, out) in ready.into_iter().zip(decided) {
             done[k] = true;
             round_of[k] = used;
@@ -38,5 +40,5 @@ pub(crate) fn rounds<B: Sync, T: Send>(
         }
         pending = rest;
     }
-    (round_of, used)
+    (round_of, used, cpu)
 }

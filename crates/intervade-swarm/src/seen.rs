@@ -15,8 +15,9 @@ pub(crate) struct Seen {
     pub(crate) radius: f64,
     /// Greatest speed it can have (its limits, or its known motion).
     pub(crate) speed_bound: f64,
-    /// Box of its position now (sound), and its half-diagonal.
+    /// Box of its position now (sound), its centre and its half-diagonal.
     pub(crate) position_box: IBox3,
+    pub(crate) centre: Vec3,
     pub(crate) spread: f64,
     /// Point estimates of its position and velocity now.
     pub(crate) position: Vec3,
@@ -44,6 +45,7 @@ pub(crate) fn seen_message(k: usize, m: &Message, now: f64) -> Seen {
         radius: m.radius,
         speed_bound: m.limits.speed_max,
         position_box,
+        centre: position_box.mid(),
         spread: half_diagonal(&position_box),
         position,
         velocity,
@@ -70,8 +72,18 @@ pub(crate) fn seen_mover(k: usize, m: &Mover, now: f64, dt: f64) -> Seen {
             (top, widen_box(IBox3::point(p), *tolerance), p, v)
         }
     };
-    let spread = half_diagonal(&position_box);
-    Seen { id: m.id, source: Source::Mover(k), radius: m.radius, speed_bound, position_box, spread, position, velocity }
+    let (centre, spread) = (position_box.mid(), half_diagonal(&position_box));
+    Seen {
+        id: m.id,
+        source: Source::Mover(k),
+        radius: m.radius,
+        speed_bound,
+        position_box,
+        centre,
+        spread,
+        position,
+        velocity,
+    }
 }
 
 /// Position on a piecewise-linear path at `t` (still before the first point and after the last).

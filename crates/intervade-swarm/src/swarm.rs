@@ -6,13 +6,15 @@
 //! the earlier rounds delivered at once.
 
 use crate::config::{SwarmConfig, UndecidedModel};
+use crate::cpu::{process_cpu_seconds, PhaseCpu};
 use crate::decision::AgentDecision;
 use crate::entity::{Id, Mover, MoverMotion, Obstacle, Target};
 use crate::error::SwarmError;
+use crate::gather::Gather;
 use crate::grid::Grid;
 use crate::measured::{half_diagonal, Measured};
 use crate::message::Message;
-use crate::near::{pair_reach, Gather, Me};
+use crate::near::{pair_reach, Me};
 use crate::robot::{check_target, Robot, Sight};
 use crate::seen::{seen_message, seen_mover, Seen};
 use intervade::secondary::Obstacle as Shape;
@@ -41,6 +43,8 @@ pub struct Outcome {
     pub rounds: usize,
     /// One decision per agent, by increasing id.
     pub decisions: Vec<AgentDecision>,
+    /// CPU time of each phase.
+    pub cpu: PhaseCpu,
 }
 
 /// A swarm of cooperative agents, with non-cooperative movers and obstacles.
@@ -175,6 +179,7 @@ impl Swarm {
     /// Decides every agent's command for the step starting at `now`.
     pub fn decide(&mut self, now: f64) -> Result<&Outcome, SwarmError> {
         crate::config_check::finite("now", now)?;
+        let started = process_cpu_seconds();
         let members: Vec<&Member> =
             self.entities.iter().filter_map(|e| if let Entity::Agent(m) = e { Some(&**m) } else { None }).collect();
         let movers: Vec<Mover> = self
@@ -188,6 +193,7 @@ impl Swarm {
         // Everything here was checked when it was added or set: no per-decision checks.
         let mut board: Vec<Message> = members.iter().map(|m| m.robot.announce(&m.state)).collect();
         let (sights, sight_micros) = broad_phase(c, &members, &board, &movers, &obstacles, now);
+        let seen_all = process_cpu_seconds();
         let waiting: Vec<Vec<usize>> = (0..members.len())
             .into_par_iter()
             .map(|k| {
@@ -197,7 +203,7 @@ impl Swarm {
             .collect();
         let yielding = c.undecided == UndecidedModel::Yield;
         let mut results: Vec<Option<Result<AgentDecision, SwarmError>>> = vec![None; members.len()];
-        let (round_of, rounds) = crate::rounds::rounds(
+        let (round_of, rounds, decisions_s) = crate::rounds::rounds(
             &mut board,
             &waiting,
             c.max_rounds,
@@ -234,7 +240,9 @@ impl Swarm {
             d.round = round_of[k];
             decisions.push(d);
         }
-        self.outcome = Outcome { rounds, decisions };
+        let broad_phase_s = seen_all - started;
+        let protocol_s = (process_cpu_seconds() - seen_all - decisions_s).max(0.0);
+        self.outcome = Outcome { rounds, decisions, cpu: PhaseCpu { broad_phase_s, protocol_s, decisions_s } };
         Ok(&self.outcome)
     }
 }
@@ -267,7 +275,7 @@ fn broad_phase(
         .map(|(k, m)| seen_message(k, m, now))
         .chain(movers.par_iter().enumerate().map(|(k, m)| seen_mover(k, m, now, c.dt)))
         .collect();
-    let points: Vec<_> = seen.iter().map(|s| s.position_box.mid()).collect();
+    let points: Vec<_> = seen.iter().map(|s| s.centre).collect();
     let fold = |f: fn(&Seen) -> f64| seen.iter().map(f).fold(0.0, f64::max);
     let (r_max, s_max, spread_max) =
         (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| half_diagonal(&s.position_box)));

@@ -1,0 +1,142 @@
+//! A robot's neighbourhood gathered from candidates in any order (`crate::near`): the nearest
+//! `max_neighbours` by (distance of the estimates, id) kept in a bounded max-heap, so a
+//! candidate that cannot enter it is dropped at once (most are: a crowd holds hundreds within
+//! the sensing range). Offered nearest-first in rough order (a grid's rings), it can say when
+//! the rest cannot change it.
+
+use crate::config::{MethodKind, SwarmConfig};
+use crate::entity::Obstacle;
+use crate::near::{box_distance, pair_reach, Me, Near, SLACK};
+use crate::seen::Seen;
+use alloc::collections::BinaryHeap;
+use core::cmp::Ordering;
+use intervade::Vec3;
+
+/// One kept candidate, ordered by (distance, id): a total order, ids being unique.
+struct Entry<'s> {
+    distance: f64,
+    id: u64,
+    interacting: bool,
+    seen: &'s Seen,
+}
+
+impl Ord for Entry<'_> {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.distance.total_cmp(&o.distance).then(self.id.cmp(&o.id))
+    }
+}
+
+impl PartialOrd for Entry<'_> {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+impl PartialEq for Entry<'_> {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+
+impl Eq for Entry<'_> {}
+
+/// A neighbourhood being gathered.
+pub(crate) struct Gather<'a, 's> {
+    c: &'a SwarmConfig,
+    me: &'a Me,
+    centre: Vec3,
+    /// |centre|: the magnitude the rounding of the estimates' distances scales with.
+    scale: f64,
+    /// The nearest `max_neighbours` so far (the farthest on top).
+    kept: BinaryHeap<Entry<'s>>,
+    /// An interacting candidate was left out (the proof will not cover it).
+    capped: bool,
+}
+
+/// `x` with room for the rounding of a distance and of its square (relative 1e-9, far above
+/// both).
+fn above(x: f64) -> f64 {
+    x * (1.0 + 1e-9)
+}
+
+impl<'a, 's> Gather<'a, 's> {
+    pub(crate) fn new(c: &'a SwarmConfig, me: &'a Me) -> Self {
+        let centre = me.position_box.mid();
+        Self { c, me, centre, scale: centre.norm(), kept: BinaryHeap::new(), capped: false }
+    }
+
+    /// Takes `s` if it is interacting or within the sensing range, and among the nearest.
+    pub(crate) fn offer(&mut self, s: &'s Seen) {
+        let (c, me) = (self.c, self.me);
+        let reach = pair_reach(c, me, s.radius, s.speed_bound);
+        // The boxes are at least d − spreads apart, up to the rounding of d and of the
+        // centres (relative 1e-12 covers it).
+        let interaction = reach + me.spread + s.spread + SLACK + 1e-12 * self.scale;
+        let offset = s.centre - self.centre;
+        let d2 = offset.dot(offset);
+        // Cheap rejections without a root: a candidate that cannot interact is dropped when
+        // out of sensing range or surely farther than the farthest kept.
+        if d2 > above(interaction) * above(interaction) {
+            let full = self.kept.len() >= c.max_neighbours;
+            let farthest = self.kept.peek().map_or(f64::INFINITY, |e| e.distance);
+            let sensing = above(c.sensing_range);
+            if d2 > sensing * sensing || (full && d2 > above(farthest) * above(farthest)) {
+                return;
+            }
+        }
+        let d = offset.norm();
+        let tolerance = SLACK + 1e-12 * (self.scale + d);
+        let interacting =
+            d - me.spread - s.spread <= reach + tolerance && box_distance(&me.position_box, &s.position_box) <= reach;
+        if !interacting && d > c.sensing_range {
+            return;
+        }
+        let entry = Entry { distance: d, id: s.id, interacting, seen: s };
+        if self.kept.len() < c.max_neighbours {
+            self.kept.push(entry);
+        } else if self.kept.peek().is_some_and(|top| entry < *top) {
+            let out = self.kept.pop().map(|e| e.interacting);
+            self.capped |= out == Some(true);
+            self.kept.push(entry);
+        } else {
+            self.capped |= interacting;
+        }
+    }
+
+    /// Whether candidates whose estimates are farther than `bound` cannot change the
+    /// neighbourhood, when none is interacting beyond `interaction` (m): `bound` is past
+    /// `interaction`, and past the sensing range or the farthest of a full set kept.
+    pub(crate) fn is_complete_beyond(&self, bound: f64, interaction: f64) -> bool {
+        // (A NaN bound is never complete.)
+        if bound.partial_cmp(&interaction) != Some(Ordering::Greater) {
+            return false;
+        }
+        let k = self.c.max_neighbours;
+        bound > self.c.sensing_range
+            || k == 0
+            || (self.kept.len() >= k && self.kept.peek().is_some_and(|e| e.distance < bound))
+    }
+
+    /// The nearest `max_neighbours`, nearest first, and the obstacles near.
+    pub(crate) fn finish(self, obstacles: &[Obstacle]) -> Near {
+        let (c, me, centre) = (self.c, self.me, self.centre);
+        let kept = self.kept.into_sorted_vec();
+        let reach = (me.radius + c.margin + me.speed_bound * c.horizon + SLACK).max(c.sensing_range);
+        let extra = if c.method == MethodKind::PotentialField { c.potential.range } else { 0.0 };
+        let mut near_obstacles: Vec<(f64, u64, usize)> = obstacles
+            .iter()
+            .enumerate()
+            .filter_map(|(k, o)| {
+                let d = o.surface_distance(centre) - me.spread;
+                (d <= reach.max(me.radius + extra)).then_some((d, o.id, k))
+            })
+            .collect();
+        near_obstacles.sort_by_key(|x| x.1);
+        Near {
+            interacting: kept.iter().enumerate().filter(|(_, e)| e.interacting).map(|(k, _)| k).collect(),
+            seen: kept.iter().map(|e| *e.seen).collect(),
+            obstacles: near_obstacles.into_iter().map(|o| o.2).collect(),
+            capped: self.capped,
+        }
+    }
+}
