@@ -3,6 +3,8 @@ façade, scenarios, `simulate` and `compare` on tiny runs."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -192,8 +194,8 @@ def test_metrics_table_columns_and_cells() -> None:
     md = iv.metrics_table(runs).splitlines()
     assert md[0] == ("| method | agents | steps | collisions | guarantee violations | min sep ratio | reached "
                      "| makespan (s) | path ratio | empty free set | µs/agent-step median | µs/agent-step p99 "
-                     "| wall (s) |")
-    assert md[1] == "| " + " | ".join(["---"] * 13) + " |"
+                     "| CPU µs/agent-step | of it decisions | accounting CPU µs | wall (s) |")
+    assert md[1] == "| " + " | ".join(["---"] * 16) + " |"
     assert len(md) == 4
     for line, m in zip(md[2:], (r.metrics for r in runs.values())):
         cells = line.strip("| ").split(" | ")
@@ -201,6 +203,8 @@ def test_metrics_table_columns_and_cells() -> None:
         assert cells[6] == f"{100 * m.reached_fraction:.1f}%"
         assert cells[7] == (f"{m.makespan_s:.2f}" if m.reached > 0 else "-")
         assert cells[9] == str(m.empty_free_set_steps)
+        assert cells[12] == f"{m.cpu_us_per_agent_step:.1f}" and cells[14] == f"{m.cpu_us_accounting:.1f}"
+        assert m.cpu_us_per_agent_step >= m.cpu_us_decisions >= 0.0
     text = iv.metrics_table([r.metrics for r in runs.values()], markdown=False).splitlines()
     assert text[0].split()[:3] == ["method", "agents", "steps"]
     assert set(text[1]) == {"-", " "} and len(text) == 4
@@ -251,3 +255,14 @@ def test_holonomic_swap_arrives_with_one_step_proofs() -> None:
 def test_limited_swap_arrives_with_braking_proofs() -> None:
     text = SWAP.format(horizon=2.25, interval='[config.interval]\ncontinuation = "brake"', limits=LIMITED)
     check_swap(text, 800)
+
+
+def test_cpu_per_agent_step_is_the_sum_of_its_phases() -> None:
+    # Twin of cpu_per_agent_step_is_the_sum_of_its_phases (crates/intervade-sim/tests/api.rs).
+    m = iv.simulate(iv.Scenario.parse(TINY, "tiny.toml"), steps=40).metrics
+    parts = [m.cpu_us_broad_phase, m.cpu_us_protocol, m.cpu_us_decisions, m.cpu_us_simulator]
+    assert all(x >= 0.0 and math.isfinite(x) for x in [*parts, m.cpu_us_accounting])
+    assert m.cpu_us_per_agent_step == pytest.approx(sum(parts), rel=1e-9, abs=1e-9)
+    assert m.cpu_us_decisions > 0.0
+    z = m.without_timings()
+    assert (z.cpu_us_per_agent_step, z.cpu_us_accounting) == (0.0, 0.0)

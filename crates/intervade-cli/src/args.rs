@@ -39,6 +39,9 @@ pub enum Command {
     Simulate(SimulateArgs),
     /// Run one scenario with several methods on the same seed; print one table.
     Compare(CompareArgs),
+    /// What a step costs: CPU per agent-step by phase, for several sizes, methods and thread
+    /// counts, beside the ORCA crate's own loop; one table.
+    Bench(BenchArgs),
 }
 
 /// Scenario selection shared by `simulate` and `compare`.
@@ -87,6 +90,34 @@ pub struct CompareArgs {
     #[arg(long, value_delimiter = ',', default_value = DEFAULT_COMPARE_METHODS.as_str())]
     pub methods: Vec<String>,
     /// Write per-method figures and compare.json / compare.md here.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the rows as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `intervade bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// A scenario file (`.toml`) or a standard scenario's name.
+    pub scenario: String,
+    /// Comma-separated agent counts (default: the scenario's).
+    #[arg(long, value_delimiter = ',')]
+    pub agents: Vec<usize>,
+    /// Comma-separated methods.
+    #[arg(long, value_delimiter = ',', default_value = "bisect,orca")]
+    pub methods: Vec<String>,
+    /// Comma-separated thread counts (each run in a pool of that many threads).
+    #[arg(long, value_delimiter = ',', default_value = "1")]
+    pub threads: Vec<usize>,
+    /// Step budget of every run (default: the scenario's).
+    #[arg(long)]
+    pub steps: Option<usize>,
+    /// Leave out the ORCA crate's own loop (the reference; cooperative scenarios only).
+    #[arg(long)]
+    pub no_reference: bool,
+    /// Write bench.md and bench.json here.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     /// Print the rows as JSON.

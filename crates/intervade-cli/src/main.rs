@@ -1,6 +1,7 @@
 //! `intervade`: the command-line tool of intervade (reference: docs/cli.md).
 
 mod args;
+mod bench;
 mod cli_error;
 mod compare;
 mod free;
@@ -23,6 +24,7 @@ fn main() -> ExitCode {
         Command::Free { problem, json, figure } => free::run(problem, *json, figure.as_ref()),
         Command::Simulate(a) => simulate::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

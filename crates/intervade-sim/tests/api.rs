@@ -115,3 +115,19 @@ fn head_on_pair_passes_each_other_with_proofs() {
     assert_eq!(m.reached, 2, "{m:#?}");
     assert_eq!((m.collisions, m.guarantee_violations, m.empty_free_set_steps), (0, 0, 0), "{m:#?}");
 }
+
+/// What a step costs is reported by phase: every part is a non-negative CPU time per
+/// decision, the total is the sum of all but the accounting, and a run that decided spent
+/// some of it deciding.
+#[test]
+fn cpu_per_agent_step_is_the_sum_of_its_phases() {
+    let mut sim = cluster(32);
+    let m = sim.run(40).unwrap();
+    let parts = [m.cpu_us_broad_phase, m.cpu_us_protocol, m.cpu_us_decisions, m.cpu_us_simulator];
+    assert!(parts.iter().chain([&m.cpu_us_accounting]).all(|&x| x >= 0.0 && x.is_finite()), "{m:#?}");
+    let sum: f64 = parts.iter().sum();
+    assert!((m.cpu_us_per_agent_step - sum).abs() <= 1e-9 * sum.max(1.0), "{} vs {sum}", m.cpu_us_per_agent_step);
+    assert!(m.cpu_us_decisions > 0.0, "{m:#?}");
+    let zeroed = m.without_timings();
+    assert_eq!((zeroed.cpu_us_per_agent_step, zeroed.cpu_us_accounting), (0.0, 0.0));
+}
