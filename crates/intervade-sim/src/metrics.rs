@@ -35,7 +35,8 @@ pub struct Metrics {
     /// Agent-steps whose interval decision used the fallback (empty free set).
     pub empty_free_set_steps: usize,
     /// Median time of one cooperative agent's decision (µs), measured per agent-step with
-    /// `Instant` around sensing, building the secondaries and the method itself.
+    /// `Instant` around building the secondaries and the method itself (the neighbourhood,
+    /// found in the façade's broad phase, is in `cpu_us_broad_phase`).
     pub us_per_agent_step_median: f64,
     /// 99th percentile of the same (µs).
     pub us_per_agent_step_p99: f64,

@@ -21,7 +21,7 @@ impl Anticipation {
     pub(crate) fn new(view: &View) -> Self {
         let keep = |r: f64| view.radius + r + view.config.interval.buffer;
         let mut others = Vec::new();
-        for (k, s) in view.near.seen.iter().enumerate() {
+        for (k, s) in view.kept_movers().enumerate() {
             let v = view.shared(k).map_or(s.velocity, |c| c.velocity());
             others.push((s.position, v, keep(s.radius)));
         }

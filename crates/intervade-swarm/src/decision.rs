@@ -59,7 +59,9 @@ pub struct AgentDecision {
     pub capped: bool,
     /// Inclusion tests run.
     pub tests: usize,
-    /// Wall time of the decision (µs).
+    /// Wall time of the decision (µs): the method's work on the robot's neighbourhood (the
+    /// façade's broad phase, shared by all, is in [`crate::PhaseCpu`]; the per-robot
+    /// decision counts its checks and neighbourhood too).
     pub micros: f32,
 }
 

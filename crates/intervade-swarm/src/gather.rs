@@ -12,43 +12,44 @@ use alloc::collections::BinaryHeap;
 use core::cmp::Ordering;
 use intervade::Vec3;
 
-/// One kept candidate, ordered by (distance, id): a total order, ids being unique.
-struct Entry<'s> {
+/// One kept candidate (`index` into the seen entries), ordered by (distance, id): a total
+/// order, ids being unique.
+struct Entry {
     distance: f64,
     id: u64,
     interacting: bool,
-    seen: &'s Seen,
+    index: usize,
 }
 
-impl Ord for Entry<'_> {
+impl Ord for Entry {
     fn cmp(&self, o: &Self) -> Ordering {
         self.distance.total_cmp(&o.distance).then(self.id.cmp(&o.id))
     }
 }
 
-impl PartialOrd for Entry<'_> {
+impl PartialOrd for Entry {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
 
-impl PartialEq for Entry<'_> {
+impl PartialEq for Entry {
     fn eq(&self, o: &Self) -> bool {
         self.cmp(o) == Ordering::Equal
     }
 }
 
-impl Eq for Entry<'_> {}
+impl Eq for Entry {}
 
 /// A neighbourhood being gathered.
-pub(crate) struct Gather<'a, 's> {
+pub(crate) struct Gather<'a> {
     c: &'a SwarmConfig,
     me: &'a Me,
     centre: Vec3,
     /// |centre|: the magnitude the rounding of the estimates' distances scales with.
     scale: f64,
     /// The nearest `max_neighbours` so far (the farthest on top).
-    kept: BinaryHeap<Entry<'s>>,
+    kept: BinaryHeap<Entry>,
     /// An interacting candidate was left out (the proof will not cover it).
     capped: bool,
 }
@@ -59,14 +60,29 @@ fn above(x: f64) -> f64 {
     x * (1.0 + 1e-9)
 }
 
-impl<'a, 's> Gather<'a, 's> {
+impl<'a> Gather<'a> {
     pub(crate) fn new(c: &'a SwarmConfig, me: &'a Me) -> Self {
         let centre = me.position_box.mid();
         Self { c, me, centre, scale: centre.norm(), kept: BinaryHeap::new(), capped: false }
     }
 
-    /// Takes `s` if it is interacting or within the sensing range, and among the nearest.
-    pub(crate) fn offer(&mut self, s: &'s Seen) {
+    /// Whether a candidate whose estimate lies `d2` (squared distance) from the robot's may be
+    /// taken, when no candidate interacts farther than `interaction` (m): a test on the
+    /// distance alone, before the candidate is read.
+    pub(crate) fn may_take(&self, d2: f64, interaction: f64) -> bool {
+        let interaction = above(interaction + SLACK + 1e-12 * self.scale);
+        if d2 <= interaction * interaction {
+            return true;
+        }
+        let sensing = above(self.c.sensing_range);
+        let full = self.kept.len() >= self.c.max_neighbours;
+        let farthest = self.kept.peek().map_or(f64::INFINITY, |e| above(e.distance));
+        d2 <= sensing * sensing && !(full && d2 > farthest * farthest)
+    }
+
+    /// Takes seen entry `index`, `s`, if it is interacting or within the sensing range, and
+    /// among the nearest.
+    pub(crate) fn offer(&mut self, index: usize, s: &Seen) {
         let (c, me) = (self.c, self.me);
         let reach = pair_reach(c, me, s.radius, s.speed_bound);
         // The boxes are at least d − spreads apart, up to the rounding of d and of the
@@ -91,7 +107,7 @@ impl<'a, 's> Gather<'a, 's> {
         if !interacting && d > c.sensing_range {
             return;
         }
-        let entry = Entry { distance: d, id: s.id, interacting, seen: s };
+        let entry = Entry { distance: d, id: s.id, interacting, index };
         if self.kept.len() < c.max_neighbours {
             self.kept.push(entry);
         } else if self.kept.peek().is_some_and(|top| entry < *top) {
@@ -112,7 +128,8 @@ impl<'a, 's> Gather<'a, 's> {
             return false;
         }
         let k = self.c.max_neighbours;
-        bound > self.c.sensing_range
+        // Unvisited candidates are farther than `bound`: none is within a sensing range it reaches.
+        bound >= self.c.sensing_range
             || k == 0
             || (self.kept.len() >= k && self.kept.peek().is_some_and(|e| e.distance < bound))
     }
@@ -134,7 +151,7 @@ impl<'a, 's> Gather<'a, 's> {
         near_obstacles.sort_by_key(|x| x.1);
         Near {
             interacting: kept.iter().enumerate().filter(|(_, e)| e.interacting).map(|(k, _)| k).collect(),
-            seen: kept.iter().map(|e| *e.seen).collect(),
+            kept: kept.iter().map(|e| e.index).collect(),
             obstacles: near_obstacles.into_iter().map(|o| o.2).collect(),
             capped: self.capped,
         }

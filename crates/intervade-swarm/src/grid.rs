@@ -15,9 +15,11 @@ pub struct Grid {
     origin: Vec3,
     /// Cells per axis.
     dims: [usize; 3],
-    /// `items[starts[c]..starts[c + 1]]`: the members of cell `c`, by increasing index.
+    /// `items[starts[c]..starts[c + 1]]`: the members of cell `c`, by increasing index, and
+    /// their points beside them (a query reads them in order, not scattered).
     starts: Vec<u32>,
     items: Vec<u32>,
+    points: Vec<Vec3>,
 }
 
 impl Grid {
@@ -45,8 +47,8 @@ impl Grid {
             // member is in one cell.
             cell *= 2.0;
         };
-        let mut grid =
-            Self { cell, origin: lo, dims, starts: vec![0; dims[0] * dims[1] * dims[2] + 1], items: Vec::new() };
+        let starts = vec![0; dims[0] * dims[1] * dims[2] + 1];
+        let mut grid = Self { cell, origin: lo, dims, starts, items: Vec::new(), points: Vec::new() };
         let cells: Vec<usize> = members.iter().map(|&i| grid.flat(grid.index(points[i as usize]))).collect();
         for &c in &cells {
             grid.starts[c + 1] += 1;
@@ -56,8 +58,10 @@ impl Grid {
         }
         let mut next = grid.starts.clone();
         grid.items = vec![0; members.len()];
+        grid.points = vec![Vec3::ZERO; members.len()];
         for (&i, &c) in members.iter().zip(&cells) {
             grid.items[next[c] as usize] = i;
+            grid.points[next[c] as usize] = points[i as usize];
             next[c] += 1;
         }
         grid
@@ -75,19 +79,23 @@ impl Grid {
         let (Some(lo), Some(hi)) = (self.range_index(p - r, p + r, 0), self.range_index(p - r, p + r, 1)) else {
             return;
         };
-        self.visit(lo, hi, |_| true, &mut f);
+        for x in lo[0]..=hi[0] {
+            for y in lo[1]..=hi[1] {
+                self.visit_row(x, y, lo[2], hi[2], &mut |j, _| f(j));
+            }
+        }
     }
 
     /// Visits the members ring by ring around `p`'s cell (ring `m`: the cells `m` cells away
     /// in the largest axis), calling `f` on each; after ring `m`, every member not visited
     /// yet is farther than about `m·cell` from `p` (a bound a little below it, to cover the
-    /// rounding of the cell indices), and `more` says whether to go on.
-    /// `state` is what both read: `f(state, member)`, `more(state, bound)`.
+    /// rounding of the cell indices), and `more` says whether to go on (`p` must be finite).
+    /// `state` is what both read: `f(state, member, its point)`, `more(state, bound)`.
     pub fn for_each_by_rings<S>(
         &self,
         p: Vec3,
         state: &mut S,
-        mut f: impl FnMut(&mut S, usize),
+        mut f: impl FnMut(&mut S, usize, Vec3),
         mut more: impl FnMut(&S, f64) -> bool,
     ) {
         let c = self.index(p);
@@ -95,28 +103,35 @@ impl Grid {
         for m in 0..=rings {
             let lo = [0, 1, 2].map(|a| c[a].saturating_sub(m));
             let hi = [0, 1, 2].map(|a| (c[a] + m).min(self.dims[a] - 1));
-            // Only the shell: a cell of the cube is on ring m when one axis is m away.
-            let on_ring = |q: [usize; 3]| (0..3).any(|a| q[a].abs_diff(c[a]) == m);
-            self.visit(lo, hi, on_ring, &mut |j| f(state, j));
-            // m·cell, less a thousandth of a cell for the rounding of the cell indices.
-            if !more(state, (m as f64 - 1e-3).max(0.0) * self.cell) {
+            // Only the shell, the cells one of whose axes is m away: whole z-rows where x or
+            // y is, else the row's two ends.
+            for x in lo[0]..=hi[0] {
+                for y in lo[1]..=hi[1] {
+                    if x.abs_diff(c[0]) == m || y.abs_diff(c[1]) == m {
+                        self.visit_row(x, y, lo[2], hi[2], &mut |j, q| f(state, j, q));
+                    } else {
+                        if c[2] >= m {
+                            self.visit_row(x, y, c[2] - m, c[2] - m, &mut |j, q| f(state, j, q));
+                        }
+                        if m > 0 && c[2] + m < self.dims[2] {
+                            self.visit_row(x, y, c[2] + m, c[2] + m, &mut |j, q| f(state, j, q));
+                        }
+                    }
+                }
+            }
+            // m·cell, less a relative 1e-9 for the rounding of the cell indices (whose error
+            // is ~1e-16 of the index, far below 1e-9·m for any grid that fits in memory).
+            if !more(state, m as f64 * self.cell * (1.0 - 1e-9)) {
                 return;
             }
         }
     }
 
-    fn visit(&self, lo: [usize; 3], hi: [usize; 3], keep: impl Fn([usize; 3]) -> bool, f: &mut impl FnMut(usize)) {
-        for x in lo[0]..=hi[0] {
-            for y in lo[1]..=hi[1] {
-                let row = self.flat([x, y, 0]);
-                for z in lo[2]..=hi[2] {
-                    if keep([x, y, z]) {
-                        let (a, b) = (self.starts[row + z] as usize, self.starts[row + z + 1] as usize);
-                        self.items[a..b].iter().for_each(|&j| f(j as usize));
-                    }
-                }
-            }
-        }
+    /// The members of cells `(x, y, z0..=z1)`: one contiguous run of `items`.
+    fn visit_row(&self, x: usize, y: usize, z0: usize, z1: usize, f: &mut impl FnMut(usize, Vec3)) {
+        let row = self.flat([x, y, 0]);
+        let (a, b) = (self.starts[row + z0] as usize, self.starts[row + z1 + 1] as usize);
+        self.items[a..b].iter().zip(&self.points[a..b]).for_each(|(&j, &q)| f(j as usize, q));
     }
 
     /// The cell of `p`, clamped to the box.

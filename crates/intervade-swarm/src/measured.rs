@@ -109,6 +109,10 @@ pub(crate) fn central_velocity(s: &SensedState) -> Vec3 {
 
 /// Half-diagonal of a box, rounded up: no point of it is farther from its centre.
 pub(crate) fn half_diagonal(b: &IBox3) -> f64 {
+    if b.x.lo == b.x.hi && b.y.lo == b.y.hi && b.z.lo == b.z.hi {
+        // A point (a state known exactly): the common case, without a root.
+        return 0.0;
+    }
     let c = IBox3::point(b.mid());
     // Both corners' distance to the centre, whichever rounding made the centre off-centre.
     let d = (*b - c).norm2_upper().sqrt();

@@ -27,10 +27,10 @@ pub(crate) struct Me {
 /// The neighbourhood: the movers kept, nearest first, and the obstacles near.
 #[derive(Default)]
 pub(crate) struct Near {
-    /// Seen (within the interaction or the sensing range), nearest first, at most
-    /// `max_neighbours`.
-    pub(crate) seen: Vec<Seen>,
-    /// The interacting ones (indices into `seen`): those a proof must cover.
+    /// The movers kept (within the interaction or the sensing range), nearest first, at most
+    /// `max_neighbours`: indices into the seen entries it was gathered from.
+    pub(crate) kept: Vec<usize>,
+    /// The interacting ones (positions in `kept`): those a proof must cover.
     pub(crate) interacting: Vec<usize>,
     /// Indices into the obstacles, by id.
     pub(crate) obstacles: Vec<usize>,
@@ -54,14 +54,9 @@ pub(crate) fn box_distance(a: &IBox3, b: &IBox3) -> f64 {
 }
 
 /// The neighbourhood among `candidates` (any superset of the movers that matter, in any
-/// order: the result is the same).
-pub(crate) fn neighbourhood<'s>(
-    c: &SwarmConfig,
-    me: &Me,
-    candidates: impl IntoIterator<Item = &'s Seen>,
-    obstacles: &[Obstacle],
-) -> Near {
+/// order: the same movers are kept).
+pub(crate) fn neighbourhood(c: &SwarmConfig, me: &Me, candidates: &[Seen], obstacles: &[Obstacle]) -> Near {
     let mut gather = Gather::new(c, me);
-    candidates.into_iter().for_each(|s| gather.offer(s));
+    candidates.iter().enumerate().for_each(|(k, s)| gather.offer(k, s));
     gather.finish(obstacles)
 }

@@ -45,14 +45,14 @@ pub(crate) fn velocity(view: &View, inflate: f64) -> Vec3 {
     };
     let near = &view.near;
     let time_step = view.config.dt as f32;
-    let mut neighbours: Vec<Cow<OrcaAgent>> = Vec::with_capacity(near.seen.len() + near.obstacles.len());
+    let mut neighbours: Vec<Cow<OrcaAgent>> = Vec::with_capacity(near.kept.len() + near.obstacles.len());
     let mut push = |other: Id, n: OrcaAgent| {
         let pair = Pair { seed: view.config.seed, tick: view.tick, me: view.id, other };
         if let Some(n) = deterministic(&agent, n, time_step, pair) {
             neighbours.push(Cow::Owned(n));
         }
     };
-    for (k, s) in near.seen.iter().enumerate().take(view.config.orca.max_neighbours) {
+    for (k, s) in view.kept_movers().enumerate().take(view.config.orca.max_neighbours) {
         let responsibility = if view.is_cooperative(k) { 1.0 } else { 0.0 };
         push(
             s.id,

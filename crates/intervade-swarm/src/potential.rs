@@ -21,7 +21,7 @@ pub(crate) fn velocity(view: &View) -> Vec3 {
     let p = view.centre;
     let params = &view.config.potential;
     let mut v = view.preferred.velocity();
-    for s in &view.near.seen {
+    for s in view.kept_movers() {
         let away = p - s.position;
         v = v + push(away, away.norm() - view.radius - s.radius, params.range, params.gain);
     }

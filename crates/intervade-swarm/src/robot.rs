@@ -31,6 +31,16 @@ pub struct Surroundings<'a> {
     pub obstacles: &'a [Obstacle],
 }
 
+/// What a sight's indices point into: the seen entries, and the messages, movers and
+/// obstacles their sources index (one robot's surroundings, or the façade's whole board).
+#[derive(Clone, Copy)]
+pub(crate) struct Sources<'a> {
+    pub(crate) seen: &'a [Seen],
+    pub(crate) messages: &'a [Message],
+    pub(crate) movers: &'a [Mover],
+    pub(crate) obstacles: &'a [Obstacle],
+}
+
 /// A robot's own state at a decision's time and its neighbourhood: what its decision reads
 /// besides the messages (which the façade's rounds update).
 pub(crate) struct Sight {
@@ -94,8 +104,10 @@ impl Robot {
     /// The ids of the cooperative neighbours of higher priority that it waits for before
     /// deciding at `now`: within the interaction range, with a message of now and no command.
     pub fn waiting_for(&self, own: &Measured, around: &Surroundings, now: f64) -> Result<Vec<Id>, SwarmError> {
-        let sight = self.checked_sight(own, around, now)?;
-        let view = self.view(&sight, now, around.messages, around.movers, around.obstacles);
+        let (seen, sight) = self.checked_sight(own, around, now)?;
+        let sources =
+            Sources { seen: &seen, messages: around.messages, movers: around.movers, obstacles: around.obstacles };
+        let view = self.view(&sight, now, sources);
         Ok(self.waiting_in(&view).into_iter().map(|m| around.messages[m].id).collect())
     }
 
@@ -108,7 +120,7 @@ impl Robot {
         let priority = self.priority(view.now);
         let mut out = Vec::new();
         for &k in &view.near.interacting {
-            if let Source::Message(m) = view.near.seen[k].source {
+            if let Source::Message(m) = view.kept(k).source {
                 let msg = &view.messages[m];
                 if msg.is_fresh(view.now) && msg.command.is_none() && msg.outranks(priority, self.id) {
                     out.push(m);
@@ -141,8 +153,10 @@ impl Robot {
         assume_yield: bool,
     ) -> Result<(AgentDecision, Message), SwarmError> {
         let started = std::time::Instant::now();
-        let sight = self.checked_sight(own, around, now)?;
-        let view = self.view(&sight, now, around.messages, around.movers, around.obstacles);
+        let (seen, sight) = self.checked_sight(own, around, now)?;
+        let sources =
+            Sources { seen: &seen, messages: around.messages, movers: around.movers, obstacles: around.obstacles };
+        let view = self.view(&sight, now, sources);
         let mut out = self.decide_view(&view, assume_yield)?;
         out.0.micros = (started.elapsed().as_secs_f64() * 1e6) as f32;
         Ok(out)
@@ -242,7 +256,8 @@ impl Robot {
     }
 
     /// What the robot makes of its surroundings at `now`, every input checked first.
-    fn checked_sight(&self, own: &Measured, around: &Surroundings, now: f64) -> Result<Sight, SwarmError> {
+    /// The seen entries (its own message left out) and the sight among them.
+    fn checked_sight(&self, own: &Measured, around: &Surroundings, now: f64) -> Result<(Vec<Seen>, Sight), SwarmError> {
         crate::config_check::finite("now", now)?;
         own.validate("state")?;
         // What was received is checked like what is added to a swarm: a corrupt message is
@@ -262,18 +277,13 @@ impl Robot {
             .map(|(k, m)| seen_message(k, m, now))
             .chain(around.movers.iter().enumerate().map(|(k, m)| seen_mover(k, m, now, dt)))
             .collect();
-        Ok(self.sight(own, now, &candidates, around.obstacles))
+        let sight = self.sight(own, now, &candidates, around.obstacles);
+        Ok((candidates, sight))
     }
 
     /// Its own state at `now` and its neighbourhood among `candidates` (checked inputs; any
     /// superset of what matters, in any order).
-    pub(crate) fn sight<'s>(
-        &self,
-        own: &Measured,
-        now: f64,
-        candidates: impl IntoIterator<Item = &'s Seen>,
-        obstacles: &[Obstacle],
-    ) -> Sight {
+    fn sight(&self, own: &Measured, now: f64, candidates: &[Seen], obstacles: &[Obstacle]) -> Sight {
         let state = own.aged(now, &self.limits, self.limits.speed_max);
         let me = self.me(&state);
         Sight { own: state, near: neighbourhood(&self.config, &me, candidates, obstacles) }
@@ -289,15 +299,8 @@ impl Robot {
         }
     }
 
-    /// The view of one decision: its sight, with what the seen entries' sources index.
-    pub(crate) fn view<'a>(
-        &'a self,
-        sight: &'a Sight,
-        now: f64,
-        messages: &'a [Message],
-        movers: &'a [Mover],
-        obstacles: &'a [Obstacle],
-    ) -> View<'a> {
+    /// The view of one decision: its sight among `sources`.
+    pub(crate) fn view<'a>(&'a self, sight: &'a Sight, now: f64, sources: Sources<'a>) -> View<'a> {
         let c = &self.config;
         let state = sight.own;
         let centre = state.position.mid();
@@ -312,10 +315,11 @@ impl Robot {
             limits: self.limits,
             own: state,
             centre,
-            messages,
-            movers,
-            obstacles,
+            messages: sources.messages,
+            movers: sources.movers,
+            obstacles: sources.obstacles,
             near: &sight.near,
+            seen: sources.seen,
             preferred,
         }
     }

@@ -40,7 +40,7 @@ fn braking(mover: &RandomMover) -> Command {
 /// The relative paths (core time, 0 = now) of the interacting movers that follow waypoints,
 /// one per interacting entry (empty for the others): what their secondaries borrow.
 pub(crate) fn paths(view: &View) -> Vec<Vec<Waypoint>> {
-    let path = |&k: &usize| match view.near.seen[k].source {
+    let path = |&k: &usize| match view.kept(k).source {
         Source::Mover(j) => match &view.movers[j].motion {
             MoverMotion::Waypoints { points, .. } => relative_path(points, view.now, view.config.horizon),
             _ => Vec::new(),
@@ -64,7 +64,7 @@ pub(crate) fn secondaries<'p>(
     let mut against = Vec::with_capacity(out.capacity());
     let scale = view.centre.norm();
     for (i, &k) in view.near.interacting.iter().enumerate() {
-        let s = &view.near.seen[k];
+        let s = view.kept(k);
         let gap = box_distance(&s.position_box, &view.own.position) - s.radius - view.radius;
         let radius = s.radius + pair_margin(gap, scale, buffer);
         let (motion, model) = match s.source {

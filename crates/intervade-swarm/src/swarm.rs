@@ -15,7 +15,7 @@ use crate::grid::Grid;
 use crate::measured::{half_diagonal, Measured};
 use crate::message::Message;
 use crate::near::{pair_reach, Me};
-use crate::robot::{check_target, Robot, Sight};
+use crate::robot::{check_target, Robot, Sight, Sources};
 use crate::seen::{seen_message, seen_mover, Seen};
 use intervade::secondary::Obstacle as Shape;
 use intervade::Limits;
@@ -134,7 +134,7 @@ impl Swarm {
 
     /// Sets an agent's measured state (each quantity may be an interval).
     pub fn set_state(&mut self, id: Id, state: Measured) -> Result<(), SwarmError> {
-        state.validate(&Self::field(id, "state"))?;
+        state.validate("state").map_err(|e| e.under(&format!("agents[{id}]")))?;
         self.member(id)?.state = state;
         Ok(())
     }
@@ -192,12 +192,13 @@ impl Swarm {
         let c = &self.config;
         // Everything here was checked when it was added or set: no per-decision checks.
         let mut board: Vec<Message> = members.iter().map(|m| m.robot.announce(&m.state)).collect();
-        let (sights, sight_micros) = broad_phase(c, &members, &board, &movers, &obstacles, now);
+        let (seen, sights) = broad_phase(c, &members, &board, &movers, &obstacles, now);
         let seen_all = process_cpu_seconds();
         let waiting: Vec<Vec<usize>> = (0..members.len())
             .into_par_iter()
             .map(|k| {
-                let view = members[k].robot.view(&sights[k], now, &board, &movers, &obstacles);
+                let sources = Sources { seen: &seen, messages: &board, movers: &movers, obstacles: &obstacles };
+                let view = members[k].robot.view(&sights[k], now, sources);
                 members[k].robot.waiting_in(&view)
             })
             .collect();
@@ -210,11 +211,11 @@ impl Swarm {
             |board, k, last| {
                 let started = std::time::Instant::now();
                 let robot = &members[k].robot;
-                let view = robot.view(&sights[k], now, board, &movers, &obstacles);
+                let sources = Sources { seen: &seen, messages: board, movers: &movers, obstacles: &obstacles };
+                let view = robot.view(&sights[k], now, sources);
                 let mut out = robot.decide_view(&view, yielding && !last);
                 if let Ok((d, _)) = &mut out {
-                    // Its own work: its neighbourhood and its decision.
-                    d.micros = sight_micros[k] + (started.elapsed().as_secs_f64() * 1e6) as f32;
+                    d.micros = (started.elapsed().as_secs_f64() * 1e6) as f32;
                 }
                 out
             },
@@ -258,9 +259,9 @@ fn check_mover(mover: &Mover, dt: f64) -> Result<(), SwarmError> {
     Ok(())
 }
 
-/// Per agent, its sight: its neighbourhood among the agents and movers in the grid cells
-/// around it (a superset of every pair that can interact or be within sensing range), and
-/// the time it took (µs). Each message and mover is seen once, for everyone.
+/// Every message and mover seen once, for everyone (messages first, by index, then movers);
+/// per agent, its sight: its neighbourhood among them, gathered from the grid cells around
+/// it ring by ring until the rest cannot change it.
 fn broad_phase(
     c: &SwarmConfig,
     members: &[&Member],
@@ -268,7 +269,7 @@ fn broad_phase(
     movers: &[Mover],
     obstacles: &[Obstacle],
     now: f64,
-) -> (Vec<Sight>, Vec<f32>) {
+) -> (Vec<Seen>, Vec<Sight>) {
     let seen: Vec<Seen> = board
         .par_iter()
         .enumerate()
@@ -291,13 +292,15 @@ fn broad_phase(
     // Estimates farther apart than this are not interacting.
     let interaction = |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max) * (1.0 + 1e-9);
     let widest = (0..members.len()).map(|k| interaction(&me(k))).fold(0.0, f64::max);
-    // Cells of the widest interaction range, and at least a quarter of the sensing range (at
-    // most four rings to cover it).
-    let grid = Grid::build(&points, 0..points.len(), widest.max(c.sensing_range / 4.0));
-    (0..members.len())
+    // Cells at least the widest interaction range, and a whole fraction of the sensing range
+    // (up to a quarter), so that whole rings cover it: a robot with few neighbours scans
+    // exactly its sensing range (the grid may coarsen the cells by doubling, which keeps that).
+    let parts = (c.sensing_range / widest).floor().clamp(1.0, 4.0);
+    let cell = if c.sensing_range > widest { c.sensing_range / parts * (1.0 + 1e-8) } else { widest };
+    let grid = Grid::build(&points, 0..points.len(), cell);
+    let sights = (0..members.len())
         .into_par_iter()
         .map(|k| {
-            let started = std::time::Instant::now();
             let robot = &members[k].robot;
             let own = members[k].state.aged(now, &robot.limits, robot.limits.speed_max);
             let me = robot.me(&own);
@@ -306,15 +309,16 @@ fn broad_phase(
             grid.for_each_by_rings(
                 points[k],
                 &mut gather,
-                |g, j| {
-                    if j != k {
-                        g.offer(&seen[j]);
+                |g, j, q| {
+                    let o = q - points[k];
+                    if j != k && g.may_take(o.dot(o), reach) {
+                        g.offer(j, &seen[j]);
                     }
                 },
                 |g, bound| !g.is_complete_beyond(bound, reach),
             );
-            let sight = Sight { own, near: gather.finish(obstacles) };
-            (sight, (started.elapsed().as_secs_f64() * 1e6) as f32)
+            Sight { own, near: gather.finish(obstacles) }
         })
-        .unzip()
+        .collect();
+    (seen, sights)
 }

@@ -5,7 +5,7 @@ use crate::config::SwarmConfig;
 use crate::entity::{Id, Mover, Obstacle};
 use crate::message::Message;
 use crate::near::Near;
-use crate::seen::Source;
+use crate::seen::{Seen, Source};
 use intervade::secondary::SensedState;
 use intervade::{Command, Limits, Vec3};
 
@@ -25,6 +25,8 @@ pub(crate) struct View<'a> {
     pub(crate) movers: &'a [Mover],
     pub(crate) obstacles: &'a [Obstacle],
     pub(crate) near: &'a Near,
+    /// The seen entries `near.kept` indexes.
+    pub(crate) seen: &'a [Seen],
     pub(crate) preferred: Command,
 }
 
@@ -34,14 +36,24 @@ impl View<'_> {
         crate::measured::central_velocity(&self.own)
     }
 
-    /// Whether kept entry `k` is a cooperative neighbour (it sent messages).
+    /// The `k`-th mover kept (nearest first).
+    pub(crate) fn kept(&self, k: usize) -> &Seen {
+        &self.seen[self.near.kept[k]]
+    }
+
+    /// The movers kept, nearest first.
+    pub(crate) fn kept_movers(&self) -> impl Iterator<Item = &Seen> {
+        self.near.kept.iter().map(|&i| &self.seen[i])
+    }
+
+    /// Whether kept mover `k` is a cooperative neighbour (it sent messages).
     pub(crate) fn is_cooperative(&self, k: usize) -> bool {
-        matches!(self.near.seen[k].source, Source::Message(_))
+        matches!(self.kept(k).source, Source::Message(_))
     }
 
     /// The command kept entry `k` shared for this step, if any.
     pub(crate) fn shared(&self, k: usize) -> Option<Command> {
-        match self.near.seen[k].source {
+        match self.kept(k).source {
             Source::Message(m) => self.messages[m].command.filter(|_| self.messages[m].is_fresh(self.now)),
             Source::Mover(_) => None,
         }

@@ -26,7 +26,8 @@ fn check(points: &[Vec3], cell: f64, queries: &[(Vec3, f64)]) {
         grid.for_each_by_rings(
             p,
             &mut visited,
-            |v, j| {
+            |v, j, q| {
+                assert_eq!(q, points[j], "the point beside its member");
                 assert!(!v[j], "visited {j} twice");
                 v[j] = true;
             },
