@@ -48,6 +48,13 @@ pub(crate) struct Gather<'a> {
     centre: Vec3,
     /// |centre|: the magnitude the rounding of the estimates' distances scales with.
     scale: f64,
+    /// No candidate interacts farther than this from the robot (m).
+    interaction: f64,
+    /// Squared distances within which a candidate may interact, and beyond which one that
+    /// does not cannot be kept (out of sensing range, or farther than the farthest of a full
+    /// set kept): both with room for rounding.
+    near2: f64,
+    limit2: f64,
     /// The nearest `max_neighbours` so far (the farthest on top).
     kept: BinaryHeap<Entry>,
     /// An interacting candidate was left out (the proof will not cover it).
@@ -61,23 +68,22 @@ fn above(x: f64) -> f64 {
 }
 
 impl<'a> Gather<'a> {
-    pub(crate) fn new(c: &'a SwarmConfig, me: &'a Me) -> Self {
+    /// For a robot none of whose candidates interacts farther than `interaction` (m; infinite
+    /// when not known).
+    pub(crate) fn new(c: &'a SwarmConfig, me: &'a Me, interaction: f64) -> Self {
         let centre = me.position_box.mid();
-        Self { c, me, centre, scale: centre.norm(), kept: BinaryHeap::new(), capped: false }
+        let scale = centre.norm();
+        let near = above(interaction + SLACK + 1e-12 * scale);
+        let sensing = above(c.sensing_range);
+        let (near2, limit2) = (near * near, sensing * sensing);
+        Self { c, me, centre, scale, interaction, near2, limit2, kept: BinaryHeap::new(), capped: false }
     }
 
     /// Whether a candidate whose estimate lies `d2` (squared distance) from the robot's may be
-    /// taken, when no candidate interacts farther than `interaction` (m): a test on the
-    /// distance alone, before the candidate is read.
-    pub(crate) fn may_take(&self, d2: f64, interaction: f64) -> bool {
-        let interaction = above(interaction + SLACK + 1e-12 * self.scale);
-        if d2 <= interaction * interaction {
-            return true;
-        }
-        let sensing = above(self.c.sensing_range);
-        let full = self.kept.len() >= self.c.max_neighbours;
-        let farthest = self.kept.peek().map_or(f64::INFINITY, |e| above(e.distance));
-        d2 <= sensing * sensing && !(full && d2 > farthest * farthest)
+    /// taken: a test on the distance alone, before the candidate is read.
+    #[inline]
+    pub(crate) fn may_take(&self, d2: f64) -> bool {
+        d2 <= self.near2 || d2 <= self.limit2
     }
 
     /// Takes seen entry `index`, `s`, if it is interacting or within the sensing range, and
@@ -92,13 +98,8 @@ impl<'a> Gather<'a> {
         let d2 = offset.dot(offset);
         // Cheap rejections without a root: a candidate that cannot interact is dropped when
         // out of sensing range or surely farther than the farthest kept.
-        if d2 > above(interaction) * above(interaction) {
-            let full = self.kept.len() >= c.max_neighbours;
-            let farthest = self.kept.peek().map_or(f64::INFINITY, |e| e.distance);
-            let sensing = above(c.sensing_range);
-            if d2 > sensing * sensing || (full && d2 > above(farthest) * above(farthest)) {
-                return;
-            }
+        if d2 > above(interaction) * above(interaction) && d2 > self.limit2 {
+            return;
         }
         let d = offset.norm();
         let tolerance = SLACK + 1e-12 * (self.scale + d);
@@ -117,14 +118,20 @@ impl<'a> Gather<'a> {
         } else {
             self.capped |= interacting;
         }
+        if self.kept.len() >= c.max_neighbours {
+            if let Some(top) = self.kept.peek() {
+                let farthest = above(top.distance);
+                self.limit2 = self.limit2.min(farthest * farthest);
+            }
+        }
     }
 
     /// Whether candidates whose estimates are farther than `bound` cannot change the
-    /// neighbourhood, when none is interacting beyond `interaction` (m): `bound` is past
-    /// `interaction`, and past the sensing range or the farthest of a full set kept.
-    pub(crate) fn is_complete_beyond(&self, bound: f64, interaction: f64) -> bool {
+    /// neighbourhood: `bound` is past the interaction range, and past the sensing range or
+    /// the farthest of a full set kept.
+    pub(crate) fn is_complete_beyond(&self, bound: f64) -> bool {
         // (A NaN bound is never complete.)
-        if bound.partial_cmp(&interaction) != Some(Ordering::Greater) {
+        if bound.partial_cmp(&self.interaction) != Some(Ordering::Greater) {
             return false;
         }
         let k = self.c.max_neighbours;

@@ -56,7 +56,7 @@ pub(crate) fn box_distance(a: &IBox3, b: &IBox3) -> f64 {
 /// The neighbourhood among `candidates` (any superset of the movers that matter, in any
 /// order: the same movers are kept).
 pub(crate) fn neighbourhood(c: &SwarmConfig, me: &Me, candidates: &[Seen], obstacles: &[Obstacle]) -> Near {
-    let mut gather = Gather::new(c, me);
+    let mut gather = Gather::new(c, me, f64::INFINITY);
     candidates.iter().enumerate().for_each(|(k, s)| gather.offer(k, s));
     gather.finish(obstacles)
 }

@@ -305,17 +305,17 @@ fn broad_phase(
             let own = members[k].state.aged(now, &robot.limits, robot.limits.speed_max);
             let me = robot.me(&own);
             let reach = interaction(&me);
-            let mut gather = Gather::new(c, &me);
+            let mut gather = Gather::new(c, &me, reach);
             grid.for_each_by_rings(
                 points[k],
                 &mut gather,
                 |g, j, q| {
                     let o = q - points[k];
-                    if j != k && g.may_take(o.dot(o), reach) {
+                    if j != k && g.may_take(o.dot(o)) {
                         g.offer(j, &seen[j]);
                     }
                 },
-                |g, bound| !g.is_complete_beyond(bound, reach),
+                |g, bound| !g.is_complete_beyond(bound),
             );
             Sight { own, near: gather.finish(obstacles) }
         })
