@@ -103,3 +103,13 @@ def test_a_random_mover_sensed_beyond_its_limits_is_refused() -> None:
     with pytest.raises(ValueError) as e:
         iv.Secondary.random(iv.AgentState(at, 50.0, 0.0, 0.0), limits, 0.5, 0.3)
     assert e.value.field == "sensed.speed"  # type: ignore[attr-defined]
+
+
+def test_toward_a_subnormal_distance_keeps_the_speed_limit() -> None:
+    # Twin of toward_a_subnormal_distance_keeps_the_speed_limit (crates/intervade/tests/hardening.rs).
+    start, goal = (2.068214e-317, 2.0641667e-317, 0.0), (0.0, 0.0, 2.4867138e-316)
+    speed_max, dt = 4.8571168403438346e-33, 2.0665966e-317
+    c = iv.Command.toward(start, goal, speed_max, dt)
+    assert speed_max * (1 - 4 * 2.0**-52) <= c.speed <= speed_max * (1 + 4 * 2.0**-52)
+    dx, dy, dz = ((g - f) * 1e300 for g, f in zip(goal, start))
+    assert c.pitch == pytest.approx(math.atan(dz / math.hypot(dx, dy)), abs=1e-9)

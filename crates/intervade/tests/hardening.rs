@@ -221,3 +221,19 @@ fn a_random_mover_sensed_beyond_its_limits_is_refused() {
     let e = Secondary::random(fast, l, 0.5, 0.3).expect_err("secondary at 50 m/s");
     assert_eq!(e.field, "sensed.speed", "{e}");
 }
+
+/// A goal a subnormal distance away (below 1e-308 m): the direction is taken from the
+/// difference scaled up exactly, so the speed is `speed_max` up to rounding, not above it
+/// by the lost bits (the C ABI fuzz target found 8e-9 relative too fast).
+#[test]
+fn toward_a_subnormal_distance_keeps_the_speed_limit() {
+    let from = Vec3::new(2.068214e-317, 2.0641667e-317, 0.0);
+    let (goal, speed_max, dt) = (Vec3::new(0.0, 0.0, 2.4867138e-316), 4.8571168403438346e-33, 2.0665966e-317);
+    let c = Command::toward(from, goal, speed_max, dt);
+    assert!(c.speed <= speed_max * (1.0 + 4.0 * f64::EPSILON), "{c:?} above {speed_max}");
+    assert!(c.speed >= speed_max * (1.0 - 4.0 * f64::EPSILON), "{c:?}");
+    // Toward +z mostly: the pitch is that of the difference.
+    let d = (goal - from) * 1e300;
+    let pitch = (d.z / (d.x * d.x + d.y * d.y).sqrt()).atan();
+    assert!((c.pitch - pitch).abs() < 1e-9, "{c:?}, pitch {pitch}");
+}

@@ -145,13 +145,10 @@ pub fn run(inp: &mut Input, errors: &mut Errors) {
         // SAFETY: written by the library (doubles).
         let c = unsafe { *c.ptr::<intervade_command>() };
         assert!(finite_command(&c), "intervade_command_toward: {c:?}");
-        // Up to speed_max, within rounding; not when the way to the goal has a subnormal
-        // component (its direction, from a subnormal distance, has few significant bits: the
-        // speed may exceed speed_max by far more than an ulp; reported, not checked here) or
-        // when speed_max is subnormal itself (absolute slack below the least normal double).
-        let way = [goal.x - from.x, goal.y - from.y, goal.z - from.z];
-        let subnormal = way.iter().any(|x| *x != 0.0 && x.abs() < f64::MIN_POSITIVE);
-        let most = if subnormal { 2.0 * speed_max } else { speed_max * (1.0 + 1e-12) } + f64::MIN_POSITIVE;
+        // Up to speed_max, within rounding (also for a subnormal way to the goal since
+        // `Command::toward` scales it up: `toward_a_subnormal_distance_keeps_the_speed_limit`),
+        // with an absolute slack below the least normal double for a subnormal speed_max.
+        let most = speed_max * (1.0 + 1e-12) + f64::MIN_POSITIVE;
         assert!(
             c.speed >= 0.0 && c.speed <= most,
             "intervade_command_toward({from:?}, {goal:?}, {speed_max:e}, {dt:e}): {c:?}"

@@ -79,6 +79,15 @@ impl Command {
         if dist == 0.0 {
             return Self::new(0.0, 0.0, 0.0);
         }
+        if dist < Real::MIN_POSITIVE / Real::EPSILON {
+            // Components near or below the subnormal range have lost bits, and `d · k` would
+            // carry their error into the speed: the direction comes from `d` scaled up by
+            // 1/MIN_POSITIVE (a power of two, so exact: no component is above 1/EPSILON).
+            let e = d * (1.0 / Real::MIN_POSITIVE);
+            let n = e.norm();
+            let speed = speed_max.min(dist / dt);
+            return Self::from_velocity(Vec3::new(e.x / n, e.y / n, e.z / n) * speed);
+        }
         let speed = speed_max.min(dist * scale / dt);
         let k = speed / dist;
         if scale == 1.0 && k.is_normal() {
