@@ -111,10 +111,10 @@ impl<'a> Gather<'a> {
         let entry = Entry { distance: d, id: s.id, interacting, index };
         if self.kept.len() < c.max_neighbours {
             self.kept.push(entry);
-        } else if self.kept.peek().is_some_and(|top| entry < *top) {
-            let out = self.kept.pop().map(|e| e.interacting);
-            self.capped |= out == Some(true);
-            self.kept.push(entry);
+        } else if let Some(mut top) = self.kept.peek_mut().filter(|top| entry < **top) {
+            // The farthest kept leaves for it (one sift instead of a pop and a push).
+            self.capped |= top.interacting;
+            *top = entry;
         } else {
             self.capped |= interacting;
         }
@@ -144,7 +144,8 @@ impl<'a> Gather<'a> {
     /// The nearest `max_neighbours`, nearest first, and the obstacles near.
     pub(crate) fn finish(self, obstacles: &[Obstacle]) -> Near {
         let (c, me, centre) = (self.c, self.me, self.centre);
-        let kept = self.kept.into_sorted_vec();
+        let mut kept = self.kept.into_vec();
+        kept.sort_unstable();
         let reach = (me.radius + c.margin + me.speed_bound * c.horizon + SLACK).max(c.sensing_range);
         let extra = if c.method == MethodKind::PotentialField { c.potential.range } else { 0.0 };
         let mut near_obstacles: Vec<(f64, u64, usize)> = obstacles
