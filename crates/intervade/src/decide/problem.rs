@@ -23,7 +23,7 @@ pub fn primary_motion(agent: &Agent, b: &CommandBox, config: &Config) -> Primary
 /// The braking path from `p` of box `b` (heading `direction`), held `hold` then braking.
 fn braking_path(p: Vec3, l: &Limits, b: &CommandBox, direction: IBox3, hold: Real) -> BrakingPath {
     let start = IBox3::point(p);
-    BrakingPath { start, direction, speed: b.speed, hold, accel: l.accel_max, speed_min: l.speed_min }
+    BrakingPath::new(start, direction, b.speed, hold, l.accel_max, l.speed_min)
 }
 
 /// The primary against its prepared secondaries, counting the tests it runs.

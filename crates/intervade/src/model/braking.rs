@@ -27,9 +27,25 @@ pub struct BrakingPath {
     pub accel: Real,
     /// Least speed (m/s): braking stops there.
     pub speed_min: Real,
+    /// What every slice reads: the slowest braking's start speed, and when the slowest and
+    /// the fastest braking reach `speed_min` (see [`braked_length`]).
+    slowest: Real,
+    stops: [Interval; 2],
 }
 
 impl BrakingPath {
+    /// The path from `start` along `direction` at `speed` for `hold`, then braking at `accel`
+    /// down to `speed_min`.
+    pub fn new(start: IBox3, direction: IBox3, speed: Interval, hold: Real, accel: Real, speed_min: Real) -> Self {
+        let mut path =
+            Self { start, direction, speed, hold, accel, speed_min, slowest: 0.0, stops: [Interval::point(0.0); 2] };
+        // Speed of the slowest braking: continuous from one step of deceleration below
+        // `speed.lo`.
+        path.slowest = down(speed.lo - up(accel * hold)).max(speed_min).min(speed.lo);
+        path.stops = [stop_time(path.slowest, accel, speed_min), stop_time(speed.hi, accel, speed_min)];
+        path
+    }
+
     /// Positions over `[t0, t1]` (`0 <= t0 <= t1`).
     pub fn enclose(&self, t0: Real, t1: Real) -> Affine {
         let length = Interval::new_unchecked(self.length_lower(t0), self.length_upper(t0));
@@ -37,17 +53,12 @@ impl BrakingPath {
         Affine { base: self.start + self.direction.mul_interval(length), rate: self.direction.mul_interval(speeds) }
     }
 
-    /// Speed of the slowest braking: continuous from one step of deceleration below `speed.lo`.
-    fn slowest(&self) -> Real {
-        down(self.speed.lo - up(self.accel * self.hold)).max(self.speed_min).min(self.speed.lo)
-    }
-
     fn speed_lower(&self, t: Real) -> Real {
         if t <= self.hold {
             return self.speed.lo;
         }
         // σ decreases with u: round u up.
-        braked_speed(self.slowest(), up(t - self.hold), self.accel, self.speed_min).lo
+        braked_speed(self.slowest, up(t - self.hold), self.accel, self.speed_min).lo
     }
 
     fn speed_upper(&self, t: Real) -> Real {
@@ -64,7 +75,7 @@ impl BrakingPath {
         }
         // The braked length grows with u: round u down.
         let u = down(t - self.hold).max(0.0);
-        (held + braked_length(self.slowest(), u, self.accel, self.speed_min)).lo.max(0.0)
+        (held + braked_length(self.slowest, self.stops[0], u, self.accel, self.speed_min)).lo.max(0.0)
     }
 
     fn length_upper(&self, t: Real) -> Real {
@@ -72,7 +83,7 @@ impl BrakingPath {
         if t <= self.hold {
             return held.hi;
         }
-        (held + braked_length(self.speed.hi, up(t - self.hold), self.accel, self.speed_min)).hi
+        (held + braked_length(self.speed.hi, self.stops[1], up(t - self.hold), self.accel, self.speed_min)).hi
     }
 }
 
@@ -82,10 +93,21 @@ fn braked_speed(v: Real, u: Real, a: Real, s_min: Real) -> Interval {
     Interval::new_unchecked(s.lo.max(s_min), s.hi.max(s_min))
 }
 
+/// `u_stop = (v − s_min)/a`, enclosed: when braking from `v` reaches `s_min` (unused, a
+/// point 0, when `a <= 0` or `v <= s_min`).
+fn stop_time(v: Real, a: Real, s_min: Real) -> Interval {
+    if a <= 0.0 || v <= s_min {
+        return Interval::point(0.0);
+    }
+    (Interval::point(v) - Interval::point(s_min))
+        .checked_div(Interval::point(a))
+        .unwrap_or_else(|| unreachable!("a > 0 and finite operands"))
+}
+
 /// `∫₀ᵘ σ(v, w) dw`, enclosed: `v·u − a·u²/2 + a·e²/2` with `e = max(u − u_stop, 0)` and
-/// `u_stop = (v − s_min)/a` (the second term gives back what the parabola loses after the
-/// stop). Exact in real arithmetic, so its interval evaluation encloses it.
-fn braked_length(v: Real, u: Real, a: Real, s_min: Real) -> Interval {
+/// `u_stop = (v − s_min)/a` from [`stop_time`] (the second term gives back what the parabola
+/// loses after the stop). Exact in real arithmetic, so its interval evaluation encloses it.
+fn braked_length(v: Real, stop: Interval, u: Real, a: Real, s_min: Real) -> Interval {
     let (v, u) = (Interval::point(v), Interval::point(u));
     if a <= 0.0 {
         return v * u;
@@ -94,9 +116,6 @@ fn braked_length(v: Real, u: Real, a: Real, s_min: Real) -> Interval {
         return Interval::point(s_min) * u;
     }
     let half_a = Interval::point(a).scale(0.5);
-    let stop = (v - Interval::point(s_min))
-        .checked_div(Interval::point(a))
-        .unwrap_or_else(|| unreachable!("a > 0 and finite operands"));
     let e = u - stop;
     let e = Interval::new_unchecked(e.lo.max(0.0), e.hi.max(0.0));
     v * u - half_a * u.sqr() + half_a * e.sqr()

@@ -43,14 +43,8 @@ impl Cooperative {
         let c = self.shared.filter(|_| self.brakes_after)?;
         let b = CommandBox::point(c);
         let l = &self.mover.limits;
-        Some(BrakingPath {
-            start: self.mover.state.position,
-            direction: direction_enclosure(b.yaw, b.pitch),
-            speed: b.speed,
-            hold: self.mover.dt,
-            accel: l.accel_max,
-            speed_min: l.speed_min,
-        })
+        let direction = direction_enclosure(b.yaw, b.pitch);
+        Some(BrakingPath::new(self.mover.state.position, direction, b.speed, self.mover.dt, l.accel_max, l.speed_min))
     }
 
     /// Reachable sets up to `horizon`, into `out` (random after the shared step).
