@@ -832,3 +832,52 @@ fn simulate_figures_refuse_extreme_extents() {
     assert!(err.contains("paths_top.png") && err.contains("1e9"), "{err}");
     assert!(out.join("metrics.json").exists() && out.join("trajectories.csv").exists());
 }
+
+// ---------------------------------------------------------------- bench
+
+/// `bench` runs each thread count and method beside the ORCA crate's own loop, one row each,
+/// with the CPU per agent-step by phase and its ratio to the reference of the same threads.
+#[test]
+fn bench_reports_each_run_beside_the_reference() {
+    let args = ["bench", "sphere", "--agents", "40", "--steps", "30", "--methods", "bisect,orca", "--threads", "1,2"];
+    let rows = json(&ok(&[&args[..], &["--json"]].concat()));
+    let rows = rows.as_array().expect("a list of rows");
+    assert_eq!(rows.len(), 6, "per thread count: the reference, bisect, orca: {rows:#?}");
+    for chunk in rows.chunks(3) {
+        let reference = &chunk[0];
+        assert_eq!(reference["method"], "orca-crate");
+        assert_eq!(reference["vs_reference"], 1.0);
+        let base = reference["cpu_us_per_agent_step"].as_f64().unwrap();
+        assert!(base > 0.0, "{reference}");
+        for (row, method) in chunk[1..].iter().zip(["bisect", "orca"]) {
+            assert_eq!(row["method"], method);
+            assert_eq!((row["agents"].as_u64(), row["steps"].as_u64()), (Some(40), Some(30)), "{row}");
+            assert_eq!(row["threads"], reference["threads"]);
+            let cpu = row["cpu_us_per_agent_step"].as_f64().unwrap();
+            let parts: f64 = ["cpu_us_broad_phase", "cpu_us_protocol", "cpu_us_decisions", "cpu_us_simulator"]
+                .iter()
+                .map(|k| row[k].as_f64().unwrap())
+                .sum();
+            assert!(cpu > 0.0 && (cpu - parts).abs() <= 1e-6 * cpu, "{row}");
+            assert!((row["vs_reference"].as_f64().unwrap() - cpu / base).abs() <= 1e-9 * cpu / base, "{row}");
+        }
+    }
+    let dir = scratch("bench");
+    let out = dir.to_str().unwrap();
+    let text = ok(&["bench", "sphere", "--agents", "20", "--steps", "5", "--out", out]);
+    assert!(text.contains("orca-crate") && text.contains("× orca-crate"), "{text}");
+    let md = std::fs::read_to_string(dir.join("bench.md")).unwrap();
+    assert!(md.contains("| agents | threads | method |"), "{md}");
+    assert_eq!(json(&std::fs::read_to_string(dir.join("bench.json")).unwrap()).as_array().map(Vec::len), Some(3));
+}
+
+#[test]
+fn bench_refuses_bad_settings_by_name() {
+    bad_input(&["bench", "sphere", "--steps", "2", "--threads", "0"], &["--threads", "1..=1024"]);
+    bad_input(&["bench", "sphere", "--steps", "2", "--methods", "nope"], &["--methods"]);
+    bad_input(&["bench", "sphere", "--steps", "2", "--agents", "0"], &["--agents"]);
+    // The reference runs cooperative agents only; without it, any scenario runs.
+    bad_input(&["bench", "intruders", "--steps", "2"], &["agents[", "cooperative agents only"]);
+    let text = ok(&["bench", "intruders", "--steps", "2", "--no-reference", "--methods", "orca"]);
+    assert!(text.contains("orca") && !text.contains("orca-crate  "), "{text}");
+}
