@@ -1341,6 +1341,11 @@ class Outcome:
     def rounds(self) -> int:
         """Priority rounds used."""
     @property
+    def cpu(self) -> Dict[str, float]:
+        """CPU seconds of each phase (the process's, all threads): a dict with `broad_phase_s`,
+        `protocol_s` and `decisions_s`.
+        """
+    @property
     def decisions(self) -> List[AgentDecision]:
         """One decision per agent, by increasing id."""
     def ids(self) -> npt.NDArray[np.uint64]:

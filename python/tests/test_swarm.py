@@ -357,3 +357,15 @@ def test_errors_wrong_types_raise_type_errors_naming_the_field(what, call, field
         call()
     text = " ".join([str(e.value), *getattr(e.value, "__notes__", [])])
     assert field in text, f"{what}: {text}"
+
+
+def test_each_phase_reports_its_cpu_time() -> None:
+    # Twin of each_phase_reports_its_cpu_time (crates/intervade-swarm/tests/cpu.rs).
+    swarm, _, _ = two_agents()
+    decided = 0.0
+    for k in range(20):
+        cpu = swarm.decide(0.125 * k).cpu
+        assert set(cpu) == {"broad_phase_s", "protocol_s", "decisions_s"}
+        assert all(0.0 <= x < 1.0 for x in cpu.values())
+        decided += cpu["decisions_s"]
+    assert decided > 0.0

@@ -31,6 +31,13 @@ impl PyOutcome {
     fn rounds(&self) -> usize {
         self.0.rounds
     }
+    /// CPU seconds of each phase (the process's, all threads): a dict with `broad_phase_s`,
+    /// `protocol_s` and `decisions_s`.
+    #[getter]
+    fn cpu(&self) -> std::collections::BTreeMap<&'static str, f64> {
+        let c = self.0.cpu;
+        [("broad_phase_s", c.broad_phase_s), ("protocol_s", c.protocol_s), ("decisions_s", c.decisions_s)].into()
+    }
     /// One decision per agent, by increasing id.
     #[getter]
     fn decisions(&self) -> Vec<PyAgentDecision> {
