@@ -15,7 +15,7 @@ fn each_phase_reports_its_cpu_time() {
     for k in 0..20 {
         let c = swarm.decide(0.125 * f64::from(k)).unwrap().cpu;
         for x in [c.broad_phase_s, c.protocol_s, c.decisions_s] {
-            assert!(x >= 0.0 && x < 1.0, "{c:?}");
+            assert!((0.0..1.0).contains(&x), "{c:?}");
         }
         decided += c.decisions_s;
     }
