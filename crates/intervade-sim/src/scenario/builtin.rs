@@ -15,6 +15,7 @@ pub(crate) const NAMES: &[&str] = &[
     "predictable",
     "mixed",
     "swarm-10k",
+    "swarm-100k",
 ];
 
 /// The TOML text of an embedded scenario.
@@ -30,6 +31,7 @@ pub(crate) fn text(name: &str) -> Option<&'static str> {
         "predictable" => include_str!("../../../../scenarios/predictable.toml"),
         "mixed" => include_str!("../../../../scenarios/mixed.toml"),
         "swarm-10k" => include_str!("../../../../scenarios/swarm-10k.toml"),
+        "swarm-100k" => include_str!("../../../../scenarios/swarm-100k.toml"),
         _ => return None,
     })
 }
