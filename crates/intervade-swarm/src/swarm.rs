@@ -12,7 +12,7 @@ use crate::entity::{Id, Mover, MoverMotion, Obstacle, Target};
 use crate::error::SwarmError;
 use crate::gather::Gather;
 use crate::grid::Grid;
-use crate::measured::{half_diagonal, Measured};
+use crate::measured::Measured;
 use crate::message::Message;
 use crate::near::{pair_reach, Me};
 use crate::robot::{check_target, Robot, Sight, Sources};
@@ -278,15 +278,14 @@ fn broad_phase(
         .collect();
     let points: Vec<_> = seen.iter().map(|s| s.centre).collect();
     let fold = |f: fn(&Seen) -> f64| seen.iter().map(f).fold(0.0, f64::max);
-    let (r_max, s_max, spread_max) =
-        (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| half_diagonal(&s.position_box)));
+    let (r_max, s_max, spread_max) = (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| s.spread));
     let me = |k: usize| {
         let m = members[k];
         Me {
             radius: m.robot.radius,
             speed_bound: m.robot.limits.speed_max,
             position_box: seen[k].position_box,
-            spread: half_diagonal(&seen[k].position_box),
+            spread: seen[k].spread,
         }
     };
     // Estimates farther apart than this are not interacting.
