@@ -52,12 +52,12 @@ EXTENSIONS = {
 # ... or if it has a `/` and starts with one of the repository's top-level directories.
 TOP_DIRS = {"crates", "docs", "scripts", "python", "examples", "scenarios"}
 
-# Files the tools write (intervade-cli's `simulate` and `compare`, docs/cli.md): named in
+# Files the tools write (intervade-cli's `simulate`, `compare` and `bench`, docs/cli.md): named in
 # the docs as outputs, not files of the repository.
 OUTPUTS = {
     "metrics.json", "trajectories.csv", "series.csv", "paths_top.png", "paths_side.png",
     "min_separation.png", "decision_time.png", "compare.json", "compare.md",
-    "compare_min_separation.png", "compare_decision_time.png",
+    "compare_min_separation.png", "compare_decision_time.png", "bench.json", "bench.md",
 }
 
 # Outputs, build products and anything that is not a relative path of the repository.
