@@ -44,6 +44,25 @@ radius = 0.5
 """
 
 
+def _cluster(config: iv.SimConfig) -> iv.Simulation:
+    sim = iv.Simulation(config)
+    limits = iv.Limits.holonomic(2.0, 0.125)
+    for k in range(10):
+        p = (1.5 * k, 0.0, 0.0)
+        sim.add_agent(iv.AgentSpec.cooperative(p, (p[0], 10.0, 0.0), 0.5, limits))
+    return sim
+
+
+def test_orca_keeps_only_its_own_nearest_and_says_when_that_cuts() -> None:
+    # Twin of crates/intervade-sim/tests/api.rs: ORCA reads its nearest orca.max_neighbours.
+    def orca(k: int) -> iv.SimConfig:
+        return iv.SimConfig(method="orca", horizon=0.25, orca={"max_neighbours": k})
+
+    assert _cluster(orca(1)).step().neighbour_cap_hits > 0
+    assert _cluster(orca(10)).step().neighbour_cap_hits == 0
+    assert _cluster(iv.SimConfig(horizon=0.25, max_neighbours=1)).step().neighbour_cap_hits > 0
+
+
 def test_facade_like_the_rust_doc_example() -> None:
     sim = iv.Simulation(iv.SimConfig(method="bisect"))
     limits = iv.Limits.holonomic(2.0, 0.125)

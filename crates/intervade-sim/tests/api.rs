@@ -1,10 +1,13 @@
 //! The façade: agents, goals, caps, read-back and the metrics' JSON keys.
 
 use intervade::Vec3;
-use intervade_sim::{holonomic, AgentSpec, MethodKind, SimConfig, Simulation};
+use intervade_sim::{holonomic, AgentSpec, IntervalParams, MethodKind, Preference, SimConfig, Simulation};
 
 fn cluster(max_neighbours: usize) -> Simulation {
-    let config = SimConfig { max_neighbours, horizon: 0.25, ..SimConfig::default() };
+    cluster_with(SimConfig { max_neighbours, horizon: 0.25, ..SimConfig::default() })
+}
+
+fn cluster_with(config: SimConfig) -> Simulation {
     let mut sim = Simulation::new(config).unwrap();
     let l = holonomic(2.0, 0.125);
     for k in 0..10 {
@@ -23,6 +26,22 @@ fn neighbour_cap_hits_are_counted_not_hidden() {
     assert_eq!(capped.metrics().neighbour_cap_hits, r.neighbour_cap_hits);
     let mut free = cluster(32);
     assert_eq!(free.step().unwrap().neighbour_cap_hits, 0);
+}
+
+#[test]
+fn orca_keeps_only_its_own_nearest_and_says_when_that_cuts() {
+    // ORCA reads its nearest `orca.max_neighbours`: with 1 of them, the inner agents' second
+    // interacting neighbour is cut, although `max_neighbours` would keep 32.
+    let orca = |k: usize| {
+        let mut config = SimConfig { method: MethodKind::Orca, horizon: 0.25, ..SimConfig::default() };
+        config.orca.max_neighbours = k;
+        config
+    };
+    assert_eq!(orca(1).swarm().movers_read(), 1);
+    let goal = IntervalParams { preference: Preference::Goal, ..IntervalParams::default() };
+    assert_eq!(SimConfig { interval: goal, ..SimConfig::default() }.swarm().movers_read(), 32, "the look-ahead reads all");
+    assert!(cluster_with(orca(1)).step().unwrap().neighbour_cap_hits > 0);
+    assert_eq!(cluster_with(orca(10)).step().unwrap().neighbour_cap_hits, 0);
 }
 
 #[test]

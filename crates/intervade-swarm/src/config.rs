@@ -207,7 +207,9 @@ pub struct SwarmConfig {
     /// How a decider models cooperative neighbours that decide after it.
     pub undecided: UndecidedModel,
     /// Most neighbours (movers) given to one decision: the nearest are kept; a cut of one
-    /// within the interaction range is reported (`AgentDecision::capped`).
+    /// within the interaction range is reported (`AgentDecision::capped`). Of the movers
+    /// the proof does not cover, only those a decision reads are kept
+    /// (`SwarmConfig::movers_read`).
     pub max_neighbours: usize,
     /// Movers this close (m) are seen even beyond the interaction range: ORCA and the choice
     /// among proved-free commands look further ahead than the proof needs.
@@ -236,6 +238,33 @@ impl Default for SwarmConfig {
 }
 
 impl SwarmConfig {
+    /// How many of the nearest movers a decision reads, interacting or not: ORCA (the method,
+    /// or the interval methods' `orca` preference) its nearest `orca.max_neighbours`; the
+    /// potential field and the interval methods' look-ahead all `max_neighbours`; nothing
+    /// else reads a mover the proof does not cover. (The interval methods' proof reads the
+    /// nearest `max_neighbours` interacting ones besides.)
+    pub fn movers_read(&self) -> usize {
+        let orca = self.max_neighbours.min(self.orca.max_neighbours);
+        match self.method {
+            MethodKind::Orca => orca,
+            MethodKind::PotentialField => self.max_neighbours,
+            MethodKind::Straight => 0,
+            MethodKind::Seed | MethodKind::Bisect | MethodKind::Paving => match self.interval.preference {
+                Preference::Orca => orca,
+                Preference::Goal if self.anticipates() => self.max_neighbours,
+                Preference::Goal => 0,
+            },
+        }
+    }
+
+    /// Whether the interval methods choose among proved-free commands by a look-ahead of
+    /// the movers around (`interval.anticipation`, with the goal preference, goal-directed).
+    pub(crate) fn anticipates(&self) -> bool {
+        self.interval.anticipation > 0.0
+            && self.strategy == Strategy::GoalDirected
+            && self.interval.preference == Preference::Goal
+    }
+
     /// The core's configuration of one decision (interval methods; `bisect` for the others).
     pub fn core(&self) -> Config {
         let p = &self.interval;

@@ -1,45 +1,17 @@
 //! A robot's neighbourhood gathered from candidates in any order (`crate::near`): the nearest
-//! `max_neighbours` by (distance of the estimates, id) kept in a bounded max-heap, so a
-//! candidate that cannot enter it is dropped at once (most are: a crowd holds hundreds within
-//! the sensing range). Offered nearest-first in rough order (a grid's rings), it can say when
-//! the rest cannot change it.
+//! movers a decision reads (`SwarmConfig::movers_read`) and, for the interval methods, the
+//! nearest `max_neighbours` interacting ones (the proof's), each by (distance of the
+//! estimates, id) in a bounded heap (`crate::nearest`). Offered nearest-first in rough order
+//! (a grid's rings), it can say when the rest cannot change it.
 
 use crate::config::{MethodKind, SwarmConfig};
 use crate::entity::Obstacle;
 use crate::near::{box_distance, pair_reach, Me, Near, SLACK};
+use crate::nearest::{Entry, Nearest};
 use crate::seen::Seen;
-use alloc::collections::BinaryHeap;
+use alloc::vec::Vec;
 use core::cmp::Ordering;
 use intervade::Vec3;
-
-/// One kept candidate (`index` into the seen entries), ordered by (distance, id): a total
-/// order, ids being unique.
-struct Entry {
-    distance: f64,
-    id: u64,
-    interacting: bool,
-    index: usize,
-}
-
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.distance.total_cmp(&o.distance).then(self.id.cmp(&o.id))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
-impl PartialEq for Entry {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
-    }
-}
-
-impl Eq for Entry {}
 
 /// A neighbourhood being gathered.
 pub(crate) struct Gather<'a> {
@@ -55,8 +27,11 @@ pub(crate) struct Gather<'a> {
     /// set kept): both with room for rounding.
     near2: f64,
     limit2: f64,
-    /// The nearest `max_neighbours` so far (the farthest on top).
-    kept: BinaryHeap<Entry>,
+    /// The nearest movers a decision reads, interacting or not.
+    nearest: Nearest,
+    /// The nearest interacting ones the proof covers (interval methods; else none).
+    proof: Nearest,
+    proves: bool,
     /// An interacting candidate was left out (the proof will not cover it).
     capped: bool,
 }
@@ -75,8 +50,12 @@ impl<'a> Gather<'a> {
         let scale = centre.norm();
         let near = above(interaction + SLACK + 1e-12 * scale);
         let sensing = above(c.sensing_range);
-        let (near2, limit2) = (near * near, sensing * sensing);
-        Self { c, me, centre, scale, interaction, near2, limit2, kept: BinaryHeap::new(), capped: false }
+        let nearest = Nearest::new(c.movers_read());
+        let proves = c.method.is_interval();
+        let proof = Nearest::new(if proves { c.max_neighbours } else { 0 });
+        // A mover the proof does not cover is kept only if some decision reads it.
+        let limit2 = if nearest.is_full() { -1.0 } else { sensing * sensing };
+        Self { c, me, centre, scale, interaction, near2: near * near, limit2, nearest, proof, proves, capped: false }
     }
 
     /// Whether a candidate whose estimate lies `d2` (squared distance) from the robot's may be
@@ -87,7 +66,7 @@ impl<'a> Gather<'a> {
     }
 
     /// Takes seen entry `index`, `s`, if it is interacting or within the sensing range, and
-    /// among the nearest.
+    /// among the nearest the proof covers or a decision reads.
     pub(crate) fn offer(&mut self, index: usize, s: &Seen) {
         let (c, me) = (self.c, self.me);
         let reach = pair_reach(c, me, s.radius, s.speed_bound);
@@ -108,44 +87,38 @@ impl<'a> Gather<'a> {
         if !interacting && d > c.sensing_range {
             return;
         }
-        let entry = Entry { distance: d, id: s.id, interacting, index };
-        if self.kept.len() < c.max_neighbours {
-            self.kept.push(entry);
-        } else if let Some(mut top) = self.kept.peek_mut().filter(|top| entry < **top) {
-            // The farthest kept leaves for it (one sift instead of a pop and a push).
-            self.capped |= top.interacting;
-            *top = entry;
-        } else {
-            self.capped |= interacting;
+        let entry = Entry { distance_bits: d.to_bits(), id: s.id, interacting, index };
+        if self.proves && interacting {
+            // Every interacting one left out of the proof is a cut.
+            self.capped |= self.proof.offer(entry).is_some();
         }
-        if self.kept.len() >= c.max_neighbours {
-            if let Some(top) = self.kept.peek() {
-                let farthest = above(top.distance);
-                self.limit2 = self.limit2.min(farthest * farthest);
-            }
+        let left = self.nearest.offer(entry);
+        if !self.proves {
+            self.capped |= left.is_some_and(|e| e.interacting);
+        }
+        if let Some(farthest) = self.nearest.full_farthest() {
+            let farthest = above(farthest);
+            self.limit2 = self.limit2.min(farthest * farthest);
         }
     }
 
     /// Whether candidates whose estimates are farther than `bound` cannot change the
     /// neighbourhood: `bound` is past the interaction range, and past the sensing range or
-    /// the farthest of a full set kept.
+    /// the farthest of a full set read.
     pub(crate) fn is_complete_beyond(&self, bound: f64) -> bool {
         // (A NaN bound is never complete.)
         if bound.partial_cmp(&self.interaction) != Some(Ordering::Greater) {
             return false;
         }
-        let k = self.c.max_neighbours;
-        // Unvisited candidates are farther than `bound`: none is within a sensing range it reaches.
-        bound >= self.c.sensing_range
-            || k == 0
-            || (self.kept.len() >= k && self.kept.peek().is_some_and(|e| e.distance < bound))
+        // Unvisited candidates are farther than `bound`: none is within a sensing range it
+        // reaches, or nearer than the farthest of a full set read.
+        bound >= self.c.sensing_range || self.nearest.is_complete_beyond(bound)
     }
 
-    /// The nearest `max_neighbours`, nearest first, and the obstacles near.
+    /// The nearest kept, nearest first, and the obstacles near.
     pub(crate) fn finish(self, obstacles: &[Obstacle]) -> Near {
         let (c, me, centre) = (self.c, self.me, self.centre);
-        let mut kept = self.kept.into_vec();
-        kept.sort_unstable();
+        let kept = merge(self.nearest.into_sorted(), self.proof.into_sorted());
         let reach = (me.radius + c.margin + me.speed_bound * c.horizon + SLACK).max(c.sensing_range);
         let extra = if c.method == MethodKind::PotentialField { c.potential.range } else { 0.0 };
         let mut near_obstacles: Vec<(f64, u64, usize)> = obstacles
@@ -162,6 +135,31 @@ impl<'a> Gather<'a> {
             kept: kept.iter().map(|e| e.index).collect(),
             obstacles: near_obstacles.into_iter().map(|o| o.2).collect(),
             capped: self.capped,
+        }
+    }
+}
+
+/// The union of two lists sorted by (distance, id), sorted (an entry in both, once).
+fn merge(a: Vec<Entry>, b: Vec<Entry>) -> Vec<Entry> {
+    if b.is_empty() {
+        return a;
+    }
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut a, mut b) = (a.into_iter().peekable(), b.into_iter().peekable());
+    loop {
+        let next = match (a.peek(), b.peek()) {
+            (Some(x), Some(y)) if x < y => a.next(),
+            (Some(x), Some(y)) if y < x => b.next(),
+            (Some(_), Some(_)) => {
+                b.next();
+                a.next()
+            }
+            (Some(_), None) => a.next(),
+            (None, _) => b.next(),
+        };
+        match next {
+            Some(e) => out.push(e),
+            None => return out,
         }
     }
 }

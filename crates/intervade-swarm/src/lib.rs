@@ -41,6 +41,7 @@ mod margin;
 mod measured;
 mod message;
 mod near;
+mod nearest;
 mod orca;
 mod potential;
 mod preferred;

@@ -17,7 +17,7 @@ use crate::seen::{seen_message, seen_mover, Seen, Source};
 use crate::view::View;
 use intervade::decide::{Buffers, SecondaryResult};
 use intervade::secondary::SensedState;
-use intervade::{Agent, AgentState, Command, CommandBox, Limits, Strategy};
+use intervade::{Agent, AgentState, Command, CommandBox, Limits};
 
 /// What a robot has received and knows of its surroundings. Anything may be listed, near or
 /// far, its own message included: the robot's broad phase keeps what matters.
@@ -221,9 +221,7 @@ impl Robot {
             Preference::Goal => view.preferred,
             Preference::Orca => clamp_velocity(agent, crate::orca::velocity(view, c.interval.buffer), c.dt),
         };
-        let anticipate = c.interval.anticipation > 0.0
-            && config.strategy == Strategy::GoalDirected
-            && c.interval.preference == Preference::Goal;
+        let anticipate = c.anticipates();
         let look_ahead = anticipate.then(|| Anticipation::new(view));
         let cost = look_ahead.as_ref().map(|a| move |x: &Command| a.cost(x));
         let cost = cost.as_ref().map(|f| f as &dyn Fn(&Command) -> f64);
