@@ -860,7 +860,19 @@ fn bench_reports_each_run_beside_the_reference() {
                 .sum();
             assert!(cpu > 0.0 && (cpu - parts).abs() <= 1e-6 * cpu, "{row}");
             assert!((row["vs_reference"].as_f64().unwrap() - cpu / base).abs() <= 1e-9 * cpu / base, "{row}");
+            // The wall time of a step against sphere's dt (0.125 s), and the peak memory.
+            let per_step = row["wall_ms_per_step"].as_f64().unwrap();
+            assert!(
+                per_step > 0.0 && (row["wall_per_dt"].as_f64().unwrap() - per_step / 125.0).abs() <= 1e-12,
+                "{row}"
+            );
+            assert!(row["peak_mb"].as_f64().unwrap() > 1.0, "{row}");
         }
+    }
+    // Two sizes: the growth of the CPU per step is fitted for each method and thread count.
+    let text = ok(&["bench", "sphere", "--agents", "20,40", "--steps", "5", "--methods", "orca"]);
+    for line in ["growth: orca-crate, 1 thread(s): CPU per step ∝ N^", "growth: orca, 1 thread(s)", "(N = 20..40)"] {
+        assert!(text.contains(line), "{line}: {text}");
     }
     let dir = scratch("bench");
     let out = dir.to_str().unwrap();

@@ -39,7 +39,11 @@ fn orca_keeps_only_its_own_nearest_and_says_when_that_cuts() {
     };
     assert_eq!(orca(1).swarm().movers_read(), 1);
     let goal = IntervalParams { preference: Preference::Goal, ..IntervalParams::default() };
-    assert_eq!(SimConfig { interval: goal, ..SimConfig::default() }.swarm().movers_read(), 32, "the look-ahead reads all");
+    assert_eq!(
+        SimConfig { interval: goal, ..SimConfig::default() }.swarm().movers_read(),
+        32,
+        "the look-ahead reads all"
+    );
     assert!(cluster_with(orca(1)).step().unwrap().neighbour_cap_hits > 0);
     assert_eq!(cluster_with(orca(10)).step().unwrap().neighbour_cap_hits, 0);
 }

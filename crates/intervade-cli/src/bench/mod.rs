@@ -2,7 +2,12 @@
 //! step costs (docs/performance.md). Each size, thread count and method is one run of the
 //! simulator without outputs, in a pool of that many threads; beside them, the ORCA crate's
 //! own loop on the same agents (`intervade_sim::run_reference_orca`). CPU time is the
-//! process's, all threads: what a user pays, not the median decision.
+//! process's, all threads: what a user pays, not the median decision. Each row also gives the
+//! wall time of a step against the scenario's `dt` (real time when at most 1) and the peak
+//! memory; over several sizes, the growth exponent of the CPU time per step.
+
+mod growth;
+mod memory;
 
 use crate::args::{BenchArgs, ScenarioArgs};
 use crate::cli_error::{CliError, CliResult};
@@ -30,12 +35,18 @@ struct Row {
     us_per_agent_step_median: f64,
     us_per_agent_step_p99: f64,
     wall_time_s: f64,
+    /// Wall time of a step (ms), and over the scenario's `dt` (real time when `<= 1`).
+    wall_ms_per_step: f64,
+    wall_per_dt: f64,
+    /// Peak resident memory of the run (MB; `None` where not measured).
+    peak_mb: Option<f64>,
     /// `cpu_us_per_agent_step` over the reference's (`None` without it).
     vs_reference: Option<f64>,
 }
 
 impl Row {
-    fn of(threads: usize, m: &Metrics) -> Self {
+    fn of(threads: usize, dt: f64, m: &Metrics, peak_mb: Option<f64>) -> Self {
+        let wall_ms_per_step = 1e3 * m.wall_time_s / m.steps.max(1) as f64;
         Row {
             agents: m.agents,
             threads,
@@ -51,12 +62,15 @@ impl Row {
             us_per_agent_step_median: m.us_per_agent_step_median,
             us_per_agent_step_p99: m.us_per_agent_step_p99,
             wall_time_s: m.wall_time_s,
+            wall_ms_per_step,
+            wall_per_dt: wall_ms_per_step / (1e3 * dt),
+            peak_mb,
             vs_reference: None,
         }
     }
 }
 
-const COLUMNS: [&str; 14] = [
+const COLUMNS: [&str; 17] = [
     "agents",
     "threads",
     "method",
@@ -70,6 +84,9 @@ const COLUMNS: [&str; 14] = [
     "accounting",
     "µs median",
     "µs p99",
+    "wall ms/step",
+    "× dt",
+    "peak MB",
     "× orca-crate",
 ];
 
@@ -93,6 +110,9 @@ fn table(rows: &[Row]) -> TextTable {
             or_dash(r.cpu_us_accounting),
             or_dash(r.us_per_agent_step_median),
             or_dash(r.us_per_agent_step_p99),
+            format!("{:.2}", r.wall_ms_per_step),
+            format!("{:.3}", r.wall_per_dt),
+            r.peak_mb.map_or_else(|| "-".to_string(), |m| format!("{m:.0}")),
             r.vs_reference.map_or_else(|| "-".to_string(), |x| format!("{x:.2}")),
         ]);
     }
@@ -123,7 +143,9 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
             let reference = if a.no_reference {
                 None
             } else {
+                memory::reset_peak();
                 let r = pool.install(|| run_reference_orca(&scenario, scenario.max_steps)).map_err(scenario_error)?;
+                let wall_ms_per_step = 1e3 * r.wall_time_s / r.steps.max(1) as f64;
                 let row = Row {
                     agents: r.agents,
                     threads: *threads,
@@ -139,6 +161,9 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
                     us_per_agent_step_median: 0.0,
                     us_per_agent_step_p99: 0.0,
                     wall_time_s: r.wall_time_s,
+                    wall_ms_per_step,
+                    wall_per_dt: wall_ms_per_step / (1e3 * scenario.config.dt),
+                    peak_mb: memory::peak_mb(),
                     vs_reference: Some(1.0),
                 };
                 eprintln!(
@@ -150,9 +175,11 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
             };
             for &m in &methods {
                 let s = compare_scenario(&scenario, m, CompareOptions { max_steps: None, record_trajectories: false });
+                memory::reset_peak();
                 let mut sim = s.simulation().map_err(scenario_error)?;
                 let metrics = pool.install(|| sim.run(s.max_steps)).map_err(|e| CliError::failure(e.to_string()))?;
-                let mut row = Row::of(*threads, &metrics);
+                drop(sim);
+                let mut row = Row::of(*threads, scenario.config.dt, &metrics, memory::peak_mb());
                 row.vs_reference = reference.filter(|&r| r > 0.0).map(|r| row.cpu_us_per_agent_step / r);
                 eprintln!(
                     "bench: {} agents, {threads} thread(s), {}: {:.1} µs",
@@ -167,17 +194,44 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
     let t = table(&rows);
     let header =
         format!("bench: scenario {name}; CPU µs per agent-step (the process's, all threads), accounting apart");
+    let growth = growth_lines(&rows);
     if let Some(dir) = &a.out {
         ensure_dir(dir)?;
         write_json(&dir.join("bench.json"), &rows)?;
-        let md = format!("{header}\n\n{}", t.markdown());
+        let md = format!("{header}\n\n{}{growth}", t.markdown());
         std::fs::write(dir.join("bench.md"), md).map_err(|e| CliError::failure(format!("{}: {e}", dir.display())))?;
     }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&rows).map_err(|e| CliError::failure(e.to_string()))?);
     } else {
         println!("{header}");
-        print!("{}", t.render());
+        print!("{}{growth}", t.render());
     }
     Ok(())
+}
+
+/// One line per method and thread count run at two sizes or more: the exponent of the CPU
+/// time per step against the agents.
+fn growth_lines(rows: &[Row]) -> String {
+    let mut out = String::new();
+    let mut seen: Vec<(&str, usize)> = Vec::new();
+    for r in rows {
+        let key = (r.method.as_str(), r.threads);
+        if seen.contains(&key) {
+            continue;
+        }
+        seen.push(key);
+        let runs: Vec<&Row> = rows.iter().filter(|x| (x.method.as_str(), x.threads) == key).collect();
+        let points: Vec<(f64, f64)> =
+            runs.iter().map(|x| (x.agents as f64, x.cpu_us_per_agent_step * x.agents as f64)).collect();
+        if let Some(b) = growth::exponent(&points) {
+            let (lo, hi) = (runs.iter().map(|x| x.agents).min(), runs.iter().map(|x| x.agents).max());
+            let (lo, hi) = (lo.unwrap_or(0), hi.unwrap_or(0));
+            out += &format!("\ngrowth: {}, {} thread(s): CPU per step ∝ N^{b:.2} (N = {lo}..{hi})", key.0, key.1);
+        }
+    }
+    if !out.is_empty() {
+        out.push('\n');
+    }
+    out
 }
