@@ -67,6 +67,15 @@ impl Grid {
         grid
     }
 
+    /// Renumbers the members by their place in cell order: member `order[i]` becomes `i`
+    /// (callers store their data in that order, so that a query reads memory in sequence).
+    /// Returns `order`.
+    pub fn renumber(&mut self) -> Vec<u32> {
+        let order = core::mem::take(&mut self.items);
+        self.items = (0..order.len() as u32).collect();
+        order
+    }
+
     /// Side of the cells (m): at least the one asked for.
     pub fn cell(&self) -> f64 {
         self.cell

@@ -259,9 +259,10 @@ fn check_mover(mover: &Mover, dt: f64) -> Result<(), SwarmError> {
     Ok(())
 }
 
-/// Every message and mover seen once, for everyone (messages first, by index, then movers);
-/// per agent, its sight: its neighbourhood among them, gathered from the grid cells around
-/// it ring by ring until the rest cannot change it.
+/// Every message and mover seen once, for everyone; per agent, its sight: its
+/// neighbourhood among them, gathered from the grid cells around it ring by ring until the
+/// rest cannot change it. The seen entries are returned in the grid's cell order (neighbours
+/// lie near each other in memory), and the agents are gathered in that order.
 fn broad_phase(
     c: &SwarmConfig,
     members: &[&Member],
@@ -270,54 +271,66 @@ fn broad_phase(
     obstacles: &[Obstacle],
     now: f64,
 ) -> (Vec<Seen>, Vec<Sight>) {
-    let seen: Vec<Seen> = board
+    let by_source: Vec<Seen> = board
         .par_iter()
         .enumerate()
         .map(|(k, m)| seen_message(k, m, now))
         .chain(movers.par_iter().enumerate().map(|(k, m)| seen_mover(k, m, now, c.dt)))
         .collect();
-    let points: Vec<_> = seen.iter().map(|s| s.centre).collect();
-    let fold = |f: fn(&Seen) -> f64| seen.iter().map(f).fold(0.0, f64::max);
+    let fold = |f: fn(&Seen) -> f64| by_source.iter().map(f).fold(0.0, f64::max);
     let (r_max, s_max, spread_max) = (fold(|s| s.radius), fold(|s| s.speed_bound), fold(|s| s.spread));
-    let me = |k: usize| {
+    let me = |k: usize, s: &Seen| {
         let m = members[k];
         Me {
             radius: m.robot.radius,
             speed_bound: m.robot.limits.speed_max,
-            position_box: seen[k].position_box,
-            spread: seen[k].spread,
+            position_box: s.position_box,
+            spread: s.spread,
         }
     };
     // Estimates farther apart than this are not interacting.
     let interaction = |me: &Me| (pair_reach(c, me, r_max, s_max) + me.spread + spread_max) * (1.0 + 1e-9);
-    let widest = (0..members.len()).map(|k| interaction(&me(k))).fold(0.0, f64::max);
+    let widest = (0..members.len()).map(|k| interaction(&me(k, &by_source[k]))).fold(0.0, f64::max);
     // Cells at least the widest interaction range, and a whole fraction of the sensing range
     // (up to a quarter), so that whole rings cover it: a robot with few neighbours scans
     // exactly its sensing range (the grid may coarsen the cells by doubling, which keeps that).
     let parts = (c.sensing_range / widest).floor().clamp(1.0, 4.0);
     let cell = if c.sensing_range > widest { c.sensing_range / parts * (1.0 + 1e-8) } else { widest };
-    let grid = Grid::build(&points, 0..points.len(), cell);
-    let sights = (0..members.len())
+    let points: Vec<_> = by_source.iter().map(|s| s.centre).collect();
+    let mut grid = Grid::build(&points, 0..points.len(), cell);
+    let order = grid.renumber();
+    let seen: Vec<Seen> = order.iter().map(|&i| by_source[i as usize]).collect();
+    let points: Vec<_> = seen.iter().map(|s| s.centre).collect();
+    // The agents (the first entries by source), in cell order: (agent, its seen entry).
+    let agents: Vec<(usize, usize)> = order
+        .iter()
+        .enumerate()
+        .filter(|(_, &i)| (i as usize) < members.len())
+        .map(|(at, &i)| (i as usize, at))
+        .collect();
+    let mut gathered: Vec<(usize, Sight)> = agents
         .into_par_iter()
-        .map(|k| {
+        .map(|(k, at)| {
             let robot = &members[k].robot;
             let own = members[k].state.aged(now, &robot.limits, robot.limits.speed_max);
             let me = robot.me(&own);
             let reach = interaction(&me);
             let mut gather = Gather::new(c, &me, reach);
             grid.for_each_by_rings(
-                points[k],
+                points[at],
                 &mut gather,
                 |g, j, q| {
-                    let o = q - points[k];
-                    if j != k && g.may_take(o.dot(o)) {
+                    let o = q - points[at];
+                    if j != at && g.may_take(o.dot(o)) {
                         g.offer(j, &seen[j]);
                     }
                 },
                 |g, bound| !g.is_complete_beyond(bound),
             );
-            Sight { own, near: gather.finish(obstacles) }
+            (k, Sight { own, near: gather.finish(obstacles) })
         })
         .collect();
-    (seen, sights)
+    // Back to the agents' order (each agent once: `order` is a permutation).
+    gathered.sort_unstable_by_key(|g| g.0);
+    (seen, gathered.into_iter().map(|g| g.1).collect())
 }
