@@ -411,8 +411,9 @@ class Config:
 
 class SecondaryResult:
     """The outcome for one secondary: `test` of the whole admissible box U (of the preferred
-    command on the fast path) and the collision box J (seed, bisect): commands outside it are
-    free of this secondary; None means all of U is.
+    command on the fast path), the collision box J (seed, bisect): commands outside it are
+    free of this secondary; None means all of U is; and `pieces`, up to 4 boxes inside J
+    (bisect splits a large J): commands in none of them are free of this secondary.
     """
 
     @property
@@ -421,6 +422,11 @@ class SecondaryResult:
     @property
     def collision_box(self) -> Optional[CommandBox]:
         """Collision box J, or None."""
+    @property
+    def pieces(self) -> List[CommandBox]:
+        """The collision set as boxes inside J (the one box J for seed and the fast path, none
+        for paving): commands in none of them are free of this secondary.
+        """
 
 class PavingCounts:
     """Counts of a paving: proved-free boxes kept (`free`) and lost for lack of room

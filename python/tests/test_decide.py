@@ -175,10 +175,10 @@ def test_refinement_only_adds_tests_and_every_continuation_decides() -> None:
             assert 0 < plain.tests <= refined.tests
 
 
-def test_refinement_finds_the_free_commands_a_split_hull_hides() -> None:
+def test_split_collision_sets_free_the_commands_their_hull_hides() -> None:
     """Twin of crates/intervade/tests/refine.rs: a sphere right behind a holonomic robot has
-    a collision set split at yaw ±π, whose hull hides every fast sideways command; with
-    refine the preferred command (sideways, full speed) is proved on its own and taken."""
+    a collision set split at yaw ±π, whose hull hides every fast sideways command; its pieces
+    do not: with or without refine the preferred command (sideways, full speed) is taken."""
     dt = 0.125
     lim = iv.Limits(0.0, 2.0, 2.0 / dt, 1.01 * math.pi / dt, 0.0, 0.0)
     robot = iv.Agent(iv.AgentState((0, 0, 0), 0.0), lim, 0.5)
@@ -199,8 +199,11 @@ def test_refinement_finds_the_free_commands_a_split_hull_hides() -> None:
 
     with_refine, without = run(True), run(False)
     assert least_distance(sideways) > 1.0
+    hull, pieces = with_refine.results[0].collision_box, with_refine.results[0].pieces
+    assert (hull.yaw.lo, hull.yaw.hi) == (with_refine.admissible.yaw.lo, with_refine.admissible.yaw.hi)
+    assert hull.contains(sideways)
+    assert len(pieces) >= 2 and not any(p.contains(sideways) for p in pieces)
     assert with_refine.proved_free and without.proved_free
-    assert with_refine.command == sideways
-    assert without.command.speed < 1.0
-    assert with_refine.tests > without.tests
+    assert with_refine.command == sideways and without.command == sideways
+    assert with_refine.tests >= without.tests
     assert all(least_distance(d.command) >= 1.0 for d in (with_refine, without))

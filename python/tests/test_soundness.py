@@ -101,6 +101,62 @@ def secondary(draw, dt: float, horizon: float) -> Truth:
 
 
 @st.composite
+def harsh_problem(draw):
+    """The harsher mix (twin of crates/intervade/tests/common/harsh.rs): exact secondaries
+    within reach, close, behind a primary that can turn about, both sides of a narrow gap,
+    or crossing its path."""
+    lim = draw(limits())
+    dt = lerp(draw(unit), 0.05, 0.3)
+    about = draw(st.integers(0, 2)) == 0
+    if about:
+        lim = iv.Limits(lim.speed_min, lim.speed_max, lim.accel_max, lerp(draw(unit), 0.75, 1.0) * math.pi / dt,
+                        lim.pitch_rate_max, lim.pitch_max)
+    state = iv.AgentState((0.0, 0.0, 0.0), lerp(draw(unit), lim.speed_min, lim.speed_max), lerp(draw(unit), -3.2, 3.2),
+                          lerp(draw(unit), -lim.pitch_max, lim.pitch_max))
+    agent = iv.Agent(state, lim, lerp(draw(unit), 0.05, 0.6))
+    continuation = "brake" if draw(st.integers(0, 2)) == 0 else "hold"
+    horizon = dt * draw(st.integers(1, 12 if continuation == "brake" else 3))
+    u = agent.admissible(dt)
+    reach, rho = u.speed.hi * horizon, agent.radius
+
+    def heading():
+        return lerp(draw(unit), u.yaw.lo, u.yaw.hi), lerp(draw(unit), u.pitch.lo, u.pitch.hi)
+
+    def at(yaw: float, pitch: float, dist: float) -> np.ndarray:
+        return np.array(iv.Command(dist, yaw, pitch).velocity())
+
+    def sphere(c: np.ndarray, r: float) -> Truth:
+        return Truth("sphere", r, iv.Secondary.sphere(c, r), center=c)
+
+    truths = []
+    for _ in range(draw(st.integers(1, 3))):
+        r = lerp(draw(unit), 0.0, 0.6)
+        dist = rho + r + reach * lerp(draw(unit), 0.1, 0.9)
+        kind = draw(st.integers(0, 4 if about else 3))
+        yaw, pitch = heading()
+        if kind == 0:
+            truths.append(sphere(at(yaw, pitch, dist), r))
+        elif kind == 1:
+            c = at(yaw, pitch, dist + 0.2)
+            half = np.array([lerp(draw(unit), 0.05, 0.4) for _ in range(3)])
+            truths.append(Truth("aabb", 0.0, iv.Secondary.aabb(c - half, c + half), box=(c - half, c + half)))
+        elif kind == 2:
+            gap = 2 * rho + lerp(draw(unit), 0.02, 0.5) * rho
+            ahead, side = at(yaw, pitch, dist), at(yaw + math.pi / 2, 0.0, gap / 2 + r)
+            truths += [sphere(ahead + side, r), sphere(ahead - side, r)]
+        elif kind == 3:
+            s, t = lerp(draw(unit), u.speed.lo, u.speed.hi), lerp(draw(unit), 0.2, 1.0) * horizon
+            v = at(yaw + lerp(draw(unit), 0.5, 2.6), lerp(draw(unit), -0.3, 0.3), lerp(draw(unit), 0.5, 3.0))
+            start = at(yaw, pitch, s * t) - v * t
+            position, velocity = [(float(x), float(x)) for x in start], [(float(x), float(x)) for x in v]
+            sec = iv.Secondary.constant_velocity(position, velocity, r)
+            truths.append(Truth("constant_velocity", r, sec, position=position, velocity=velocity))
+        else:
+            truths.append(sphere(at(agent.state.yaw + math.pi + lerp(draw(unit), -0.3, 0.3), pitch, dist), r))
+    return agent, dt, horizon, continuation, truths, draw(st.integers(0, 2**32 - 1))
+
+
+@st.composite
 def problem(draw):
     lim = draw(limits())
     state = iv.AgentState((0.0, 0.0, 0.0), lerp(draw(unit), lim.speed_min, lim.speed_max), lerp(draw(unit), -3.2, 3.2),
@@ -119,20 +175,27 @@ def command_in(rng: Rng, u: iv.CommandBox) -> iv.Command:
     return iv.Command(rng.range(u.speed.lo, u.speed.hi), rng.range(u.yaw.lo, u.yaw.hi), rng.range(u.pitch.lo, u.pitch.hi))
 
 
-def free_of_boxes(d: iv.Decision, c: iv.Command) -> bool:
-    """In U minus the union of the collision boxes (the core's `outside`, yaw unwrapped as U)."""
-    def inside(j: iv.CommandBox) -> bool:
-        return j.speed.contains(c.speed) and j.yaw.contains(c.yaw) and j.pitch.contains(c.pitch)
+def inside(j: iv.CommandBox, c: iv.Command) -> bool:
+    """In the closed box (the core's `outside` negated, yaw unwrapped as U)."""
+    return j.speed.contains(c.speed) and j.yaw.contains(c.yaw) and j.pitch.contains(c.pitch)
 
-    return all(r.collision_box is None or not inside(r.collision_box) for r in d.results)
+
+def free_of_boxes(d: iv.Decision, c: iv.Command) -> bool:
+    """In U minus the union of the collision sets' pieces."""
+    return all(not inside(j, c) for r in d.results for j in r.pieces)
+
+
+def free_of_hulls(d: iv.Decision, c: iv.Command) -> bool:
+    """In U minus the union of the collision boxes (the hulls of the pieces)."""
+    return all(r.collision_box is None or not inside(r.collision_box, c) for r in d.results)
 
 
 def in_free_boxes(d: iv.Decision, c: iv.Command) -> bool:
     return any(b.contains(c) for b in d.free_boxes)
 
 
-def check(method: iv.Config, case) -> tuple[int, int]:
-    """(proved-free samples checked, of which from refined choices)."""
+def check(method: iv.Config, case) -> tuple[int, int, int]:
+    """(proved-free samples checked, of which from refined choices, from split boxes)."""
     agent, dt, horizon, continuation, truths, seed = case
     rng = Rng(seed)
     config = method.replace(dt=dt, horizon=horizon, continuation=continuation)
@@ -152,7 +215,7 @@ def check(method: iv.Config, case) -> tuple[int, int]:
     chosen = [(x.command, x.proved_free) for x in [fast, d, *others]]
     drawn = [command_in(rng, u) for _ in range(COMMANDS_PER_PROBLEM)]
     drawn = [(c, in_free_boxes(d, c) if config.method == "paving" else free_of_boxes(d, c)) for c in drawn]
-    samples = refined = 0
+    samples = refined = split = 0
     p = np.array(agent.state.position)
     lim = agent.limits
     brake = (lim.accel_max, lim.speed_min) if continuation == "brake" else None
@@ -160,6 +223,7 @@ def check(method: iv.Config, case) -> tuple[int, int]:
         if not proved:
             continue
         by_refinement = config.method == "bisect" and not free_of_boxes(d, c)
+        by_pieces = config.method == "bisect" and not by_refinement and not free_of_hulls(d, c)
         path = primary_path(p, c, dt, horizon, brake)
         for t in truths:
             for _ in range(MOTIONS_PER_COMMAND):
@@ -171,28 +235,39 @@ def check(method: iv.Config, case) -> tuple[int, int]:
                 )
                 samples += 1
                 refined += by_refinement
-    return samples, refined
+                split += by_pieces
+    return samples, refined, split
 
 
-def run(method: iv.Config, examples: int, min_samples: int, min_refined: int) -> None:
-    total = [0, 0]
+def run(method: iv.Config, examples: int, min_samples: int, min_refined: int, min_split: int = 0,
+        problems=problem) -> None:
+    total = [0, 0, 0]
 
     @settings(max_examples=examples, derandomize=True, deadline=None, database=None,
               suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
-    @given(problem())
+    @given(problems())
     def prop(case) -> None:
-        samples, refined = check(method, case)
-        total[0] += samples
-        total[1] += refined
+        for i, k in enumerate(check(method, case)):
+            total[i] += k
 
     prop()
-    print(f"{method.method}: {total[0]} samples ({total[1]} from refined choices) over {examples} problems")
+    print(f"{method.method}: {total[0]} samples ({total[1]} from refined choices, {total[2]} from split boxes) "
+          f"over {examples} problems")
     assert total[0] >= min_samples, f"only {total[0]} proved-free samples checked (want {min_samples})"
     assert total[1] >= min_refined, f"only {total[1]} samples from refined choices (want {min_refined})"
+    assert total[2] >= min_split, f"only {total[2]} samples from split boxes (want {min_split})"
 
 
 def test_bisect_never_proves_a_colliding_command_free() -> None:
-    run(iv.Config(method="bisect", steps=(10, 10, 10)), 250, 5000, 100)
+    # Bisect's pieces now prove many of the commands inside hulls that only the refinement
+    # proved before: fewer refined samples here, more in the harsher mix below.
+    run(iv.Config(method="bisect", steps=(10, 10, 10)), 250, 5000, 25)
+
+
+def test_bisect_split_boxes_never_prove_a_colliding_command_free() -> None:
+    """Twin of the Rust test of that name: the harsher mix, where bisect splits its boxes."""
+    run(iv.Config(method="bisect"), 250, 3000, 100, 100, problems=harsh_problem)
+    run(iv.Config(method="paving", eps=0.05, max_boxes=200), 100, 1000, 0, problems=harsh_problem)
 
 
 def test_paving_never_proves_a_colliding_command_free() -> None:

@@ -41,6 +41,11 @@
 #include <stdint.h>
 
 /**
+ * Most boxes of one secondary's collision set (`intervade_secondary_result.pieces`).
+ */
+#define INTERVADE_MAX_PIECES 4
+
+/**
  * Capacity of `intervade_error.field`, NUL included (longer paths are cut).
  */
 #define INTERVADE_ERROR_FIELD_LEN 96
@@ -88,7 +93,7 @@
 /**
  * Bytes per secondary of capacity.
  */
-#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 2048
+#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 2560
 
 /**
  * Bytes per paving box of capacity (a free box and a queue slot).
@@ -1103,9 +1108,21 @@ typedef struct intervade_secondary_result {
    */
   bool has_collision_box;
   /**
-   * Commands outside it are free of this secondary (proved for bisect).
+   * Commands outside it are free of this secondary (proved for bisect). The hull of
+   * `pieces`.
    */
   struct intervade_command_box collision_box;
+  /**
+   * How many of `pieces` are set (at most `INTERVADE_MAX_PIECES`).
+   */
+  size_t piece_count;
+  /**
+   * The collision set as boxes inside `collision_box` (bisect splits a large one):
+   * commands in none of `pieces[0..piece_count]` are free of this secondary (proved for
+   * bisect), more than those outside `collision_box`. Seed and the fast path: the one
+   * box `collision_box`; paving: none.
+   */
+  struct intervade_command_box pieces[INTERVADE_MAX_PIECES];
 } intervade_secondary_result;
 
 /**

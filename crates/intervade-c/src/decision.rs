@@ -48,6 +48,11 @@ pub struct intervade_decision {
     pub paving: intervade_paving_counts,
 }
 
+/// Most boxes of one secondary's collision set (`intervade_secondary_result.pieces`).
+pub const INTERVADE_MAX_PIECES: usize = 4;
+
+const _: () = assert!(INTERVADE_MAX_PIECES == intervade_core::collision::MAX_PIECES);
+
 /// The outcome for one secondary (`intervade_workspace_result`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,8 +62,26 @@ pub struct intervade_secondary_result {
     pub test: intervade_inclusion,
     /// Whether `collision_box` is set (seed, bisect). Unset: all of `U` is free of it.
     pub has_collision_box: bool,
-    /// Commands outside it are free of this secondary (proved for bisect).
+    /// Commands outside it are free of this secondary (proved for bisect). The hull of
+    /// `pieces`.
     pub collision_box: intervade_command_box,
+    /// How many of `pieces` are set (at most `INTERVADE_MAX_PIECES`).
+    pub piece_count: usize,
+    /// The collision set as boxes inside `collision_box` (bisect splits a large one):
+    /// commands in none of `pieces[0..piece_count]` are free of this secondary (proved for
+    /// bisect), more than those outside `collision_box`. Seed and the fast path: the one
+    /// box `collision_box`; paving: none.
+    pub pieces: [intervade_command_box; INTERVADE_MAX_PIECES],
+}
+
+/// The pieces of a result as the C array and its count.
+pub(crate) fn pieces_of(r: &SecondaryResult) -> (usize, [intervade_command_box; INTERVADE_MAX_PIECES]) {
+    let mut pieces = [intervade_command_box::default(); INTERVADE_MAX_PIECES];
+    let set = r.pieces.as_slice();
+    for (p, b) in pieces.iter_mut().zip(set) {
+        *p = (*b).into();
+    }
+    (set.len(), pieces)
 }
 
 impl From<PavingCounts> for intervade_paving_counts {
@@ -92,10 +115,13 @@ impl From<&Decision> for intervade_decision {
 
 impl From<&SecondaryResult> for intervade_secondary_result {
     fn from(r: &SecondaryResult) -> Self {
+        let (piece_count, pieces) = pieces_of(r);
         Self {
             test: inclusion_code(r.test),
             has_collision_box: r.collision_box.is_some(),
             collision_box: r.collision_box.map(Into::into).unwrap_or_default(),
+            piece_count,
+            pieces,
         }
     }
 }

@@ -41,7 +41,7 @@ pub use config::{
     intervade_strategy,
 };
 pub use decide::{intervade_cost_fn, intervade_decide, intervade_decide_with_cost};
-pub use decision::{intervade_decision, intervade_paving_counts, intervade_secondary_result};
+pub use decision::{intervade_decision, intervade_paving_counts, intervade_secondary_result, INTERVADE_MAX_PIECES};
 pub use error::{intervade_error, INTERVADE_ERROR_FIELD_LEN, INTERVADE_ERROR_REASON_LEN};
 pub use inclusion::{
     intervade_inclusion, intervade_inclusion_name, intervade_test_box_secondary, intervade_test_sector_sector,

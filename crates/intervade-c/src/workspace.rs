@@ -17,7 +17,7 @@
 //! cost callback) or a concurrent one (another thread) is refused with
 //! `INTERVADE_STATUS_BUSY` instead of aliasing the regions the call in progress borrows.
 
-use crate::decision::intervade_secondary_result;
+use crate::decision::{intervade_secondary_result, INTERVADE_MAX_PIECES};
 use crate::error::{intervade_error, Failure};
 use crate::inclusion::intervade_inclusion;
 use crate::limits::{INTERVADE_MAX_BOXES, INTERVADE_MAX_SECONDARIES};
@@ -36,7 +36,7 @@ pub const INTERVADE_WORKSPACE_ALIGN: usize = 16;
 /// Fixed part of `INTERVADE_WORKSPACE_SIZE`: the header and region padding (bytes).
 pub const INTERVADE_WORKSPACE_HEADER_BYTES: usize = 128;
 /// Bytes per secondary of capacity.
-pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 2048;
+pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 2560;
 /// Bytes per paving box of capacity (a free box and a queue slot).
 pub const INTERVADE_WORKSPACE_BYTES_PER_BOX: usize = 96;
 
@@ -95,6 +95,9 @@ struct Kept {
     /// 0 or 1.
     has_box: u32,
     collision_box: intervade_command_box,
+    /// At most `INTERVADE_MAX_PIECES`.
+    piece_count: u32,
+    pieces: [intervade_command_box; INTERVADE_MAX_PIECES],
 }
 
 /// Byte offsets of the regions.
@@ -245,7 +248,13 @@ pub extern "C" fn intervade_workspace_init(
             h.busy.store(HELD, Ordering::Relaxed);
         }
         let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
-        let kept = Kept { test: 0, has_box: 0, collision_box: empty.into() };
+        let kept = Kept {
+            test: 0,
+            has_box: 0,
+            collision_box: empty.into(),
+            piece_count: 0,
+            pieces: [empty.into(); INTERVADE_MAX_PIECES],
+        };
         // SAFETY: each region is aligned for its type (const assertions above), lies in
         // [size_of::<Header>(), l.end) and is disjoint from the others (see `layout`); no
         // call uses them (`busy` is held). Only `write`s: the old contents are never read.
@@ -426,10 +435,13 @@ impl<'w> Workspace<'w> {
             // is plain integers and doubles, written whole.
             unsafe {
                 let r = *self.base.add(self.layout.results).cast::<SecondaryResult>().add(j);
+                let (piece_count, pieces) = crate::decision::pieces_of(&r);
                 let kept = Kept {
                     test: crate::inclusion::inclusion_code(r.test) as u32,
                     has_box: u32::from(r.collision_box.is_some()),
                     collision_box: r.collision_box.map(Into::into).unwrap_or_default(),
+                    piece_count: piece_count as u32,
+                    pieces,
                 };
                 self.base.add(self.layout.kept).cast::<Kept>().add(j).write(kept);
             }
@@ -453,7 +465,17 @@ impl<'w> Workspace<'w> {
             1 => true,
             _ => return Err(overwritten()),
         };
-        Ok(intervade_secondary_result { test, has_collision_box, collision_box: k.collision_box })
+        let piece_count = k.piece_count as usize;
+        if piece_count > INTERVADE_MAX_PIECES {
+            return Err(overwritten());
+        }
+        Ok(intervade_secondary_result {
+            test,
+            has_collision_box,
+            collision_box: k.collision_box,
+            piece_count,
+            pieces: k.pieces,
+        })
     }
 
     fn free_box(&self, i: usize) -> CommandBox {

@@ -6,9 +6,13 @@
 //! `U` is not a point, `B = max_boxes`, and `F = n` for the goal-directed strategy without a
 //! user cost (the fast path tests the preferred command against each secondary until one
 //! is not proved free), else `F = 0`:
-//! - bisect: `F + n·(1 + 2N) + n·C` (test of `U`, then `N_d` bisections from each side,
-//!   then with `refine` each of the `C = 3 + 6n + g^k` candidates against each secondary
-//!   whose collision box holds it; `C = 0` without `refine`);
+//! - bisect: `F + n·((1 + 2S)(1 + 2N) + S) + n·C` with `S = MAX_SPLITS` (test of `U`, then
+//!   `N_d` bisections from each side; per split of a large box the test of its centre and
+//!   the bisections of its two halves; then with `refine` each of the `C = 3 + 6Pn + g^k`
+//!   candidates, `P = MAX_PIECES`, against each secondary whose pieces hold it; `C = 0`
+//!   without `refine`). A secondary undecided everywhere has an undecided centre and its
+//!   box is not split: it costs `2 + 2N` (the splits' worst case is reached in
+//!   `crates/intervade/tests/pieces.rs`);
 //! - seed:   `F + n·(1 + 4N)`  (test of `U`, then up to 4 tests per iteration: `[R]`,
 //!   `[L]`, `[LL]`, `[RR]`);
 //! - paving: `F + n + B·n + 4n` (test of `U` per secondary, then each of at most `B` boxes
@@ -16,12 +20,13 @@
 //!   current and braking commands and braking toward the preferred heading on their own;
 //!   `4n` only with `refine`).
 //!
-//! Candidate scoring (not inclusion tests) is bounded too: at most `C = 3 + 6n + g^k`
+//! Candidate scoring (not inclusion tests) is bounded too: at most `C = 3 + 6Pn + g^k`
 //! candidates for seed and bisect (`g = grid`, `k` = dimensions of `U` that are not points;
 //! bisect with `refine` streams them twice) and `2·B` for paving (`2·B + 4` with `refine`); each is scored once per
 //! pass (a user cost call, or `n` clearance evaluations of 8 time slices each for the
 //! most-clearance strategy).
 
+use intervade_core::collision::{MAX_PIECES, MAX_SPLITS};
 use intervade_core::secondary::ConstantVelocity;
 use intervade_core::{
     decide, decide_with, Agent, AgentState, Command, Config, Continuation, IBox3, Limits, Method, Motion, Secondary,
@@ -61,16 +66,35 @@ fn bound(a: &Agent, config: &Config, n: usize, fast_path: bool) -> usize {
     match config.method {
         Method::Bisect { steps } => {
             let refined = if config.refine { candidates(a, config, n) } else { 0 };
-            f + n * (1 + 2 * dims.iter().map(|&d| steps[d]).sum::<usize>()) + n * refined
+            let bisection = 1 + 2 * dims.iter().map(|&d| steps[d]).sum::<usize>();
+            f + n * ((1 + 2 * MAX_SPLITS) * bisection + MAX_SPLITS) + n * refined
         }
         Method::Seed { steps } => f + n * (1 + 4 * dims.iter().map(|&d| steps[d]).sum::<usize>()),
         Method::Paving { max_boxes, .. } => f + n + max_boxes * n + if config.refine { 4 * n } else { 0 },
     }
 }
 
-/// Candidates of one pass of seed or bisect: `3 + 6n + g^k`.
+/// Candidates of one pass of seed or bisect: `3 + 6Pn + g^k`.
 fn candidates(a: &Agent, config: &Config, n: usize) -> usize {
+    3 + 6 * MAX_PIECES * n + config.grid.pow(non_point_dims(a).len() as u32)
+}
+
+/// Candidates of one pass when the target lies in one piece of each of `n` secondaries:
+/// `3 + 6n + g^k`.
+fn candidates_in_one_piece(a: &Agent, config: &Config, n: usize) -> usize {
     3 + 6 * n + config.grid.pow(non_point_dims(a).len() as u32)
+}
+
+/// Tests of the everywhere-undecided case: bisect's boxes are not split (their centres are
+/// undecided), so each secondary costs one bisection and the test of its box's centre.
+fn undecided_everywhere(a: &Agent, config: &Config, n: usize, fast_path: bool) -> usize {
+    match config.method {
+        Method::Bisect { steps } => {
+            let f = if fast_path && config.strategy == Strategy::GoalDirected { n } else { 0 };
+            f + n * (2 + 2 * non_point_dims(a).iter().map(|&d| steps[d]).sum::<usize>())
+        }
+        _ => bound(a, config, n, fast_path),
+    }
 }
 
 fn tests_of(a: &Agent, secondaries: &[Secondary], config: &Config) -> usize {
@@ -95,20 +119,22 @@ fn the_bound_is_reached_by_secondaries_undecided_everywhere() {
             ] {
                 // Without the fast path (any strategy but goal-directed) the bound is exact.
                 let config = Config { method, strategy: Strategy::Fastest, refine: false, ..Config::default() };
-                assert_eq!(tests_of(&a, &around, &config), bound(&a, &config, n, true), "{method:?}, n = {n}");
+                let got = tests_of(&a, &around, &config);
+                assert_eq!(got, undecided_everywhere(&a, &config, n, true), "{method:?}, n = {n}");
+                assert!(got <= bound(&a, &config, n, true));
                 // Goal-directed: the fast path stops at the first secondary, which is not free.
                 let config = Config { method, refine: false, ..Config::default() };
                 let got = tests_of(&a, &around, &config);
-                assert_eq!(got, 1 + bound(&a, &config, n, false), "{method:?}, n = {n}");
+                assert_eq!(got, 1 + undecided_everywhere(&a, &config, n, false), "{method:?}, n = {n}");
                 assert!(got <= bound(&a, &config, n, true));
                 if n == 1 {
-                    assert_eq!(got, bound(&a, &config, n, true), "n = 1 reaches the full bound");
+                    assert_eq!(got, undecided_everywhere(&a, &config, n, true), "n = 1 reaches the full count");
                 }
                 // Refinement: every bisect candidate lies in every box, no paving box holds the
                 // four commands paving refines; each stops at its first test.
                 let refined = Config { refine: true, ..config };
                 let extra = match method {
-                    Method::Bisect { .. } => candidates(&a, &config, n),
+                    Method::Bisect { .. } => candidates_in_one_piece(&a, &config, n),
                     Method::Paving { .. } => 4,
                     Method::Seed { .. } => 0,
                 };
@@ -134,8 +160,9 @@ fn the_fast_path_term_reaches_n() {
         around.push(everywhere());
         // Refinement: every candidate lies in the last box only (the others are free of U),
         // so it has the faces of that one box: 3 + 6 + g^k candidates, one test each.
-        let refined = candidates(&a, &config, 1);
-        assert_eq!(tests_of(&a, &around, &config), n + (n - 1) + (1 + 2 * steps) + refined);
+        let refined = candidates_in_one_piece(&a, &config, 1);
+        // The blocking one: its bisection and the test of its box's centre (not split).
+        assert_eq!(tests_of(&a, &around, &config), n + (n - 1) + (2 + 2 * steps) + refined);
     }
 }
 
@@ -226,7 +253,9 @@ fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
         let candidates = match config.method {
             Method::Paving { max_boxes, .. } => 2 * max_boxes + if config.refine { 4 } else { 0 },
             Method::Bisect { .. } if config.refine => 2 * candidates(&a, &config, n),
-            _ => candidates(&a, &config, n),
+            Method::Bisect { .. } => candidates(&a, &config, n),
+            // One box per secondary.
+            _ => candidates_in_one_piece(&a, &config, n),
         };
         assert!(calls.get() <= candidates, "case {case}: {} candidates > {candidates}", calls.get());
     }

@@ -286,13 +286,15 @@ impl PyConfig {
 }
 
 /// The outcome for one secondary: `test` of the whole admissible box U (of the preferred
-/// command on the fast path) and the collision box J (seed, bisect): commands outside it are
-/// free of this secondary; None means all of U is.
+/// command on the fast path), the collision box J (seed, bisect): commands outside it are
+/// free of this secondary; None means all of U is; and `pieces`, up to 4 boxes inside J
+/// (bisect splits a large J): commands in none of them are free of this secondary.
 #[pyclass(name = "SecondaryResult", module = "intervade", frozen)]
 #[derive(Clone)]
 pub struct PySecondaryResult {
     test: PyInclusion,
     collision_box: Option<PyCommandBox>,
+    pieces: Vec<PyCommandBox>,
 }
 
 #[pymethods]
@@ -307,9 +309,15 @@ impl PySecondaryResult {
     fn collision_box(&self) -> Option<PyCommandBox> {
         self.collision_box
     }
+    /// The collision set as boxes inside J (the one box J for seed and the fast path, none
+    /// for paving): commands in none of them are free of this secondary.
+    #[getter]
+    fn pieces(&self) -> Vec<PyCommandBox> {
+        self.pieces.clone()
+    }
     fn __repr__(&self) -> String {
         let b = self.collision_box.map_or("None".to_string(), |b| b.__repr__());
-        format!("SecondaryResult(test={}, collision_box={b})", self.test.__repr__())
+        format!("SecondaryResult(test={}, collision_box={b}, pieces={})", self.test.__repr__(), self.pieces.len())
     }
 }
 
@@ -509,7 +517,11 @@ pub fn decide(
     .map_err(core)?;
     let results = results[..n]
         .iter()
-        .map(|r| PySecondaryResult { test: r.test.into(), collision_box: r.collision_box.map(PyCommandBox) })
+        .map(|r| PySecondaryResult {
+            test: r.test.into(),
+            collision_box: r.collision_box.map(PyCommandBox),
+            pieces: r.pieces.as_slice().iter().copied().map(PyCommandBox).collect(),
+        })
         .collect();
     Ok(PyDecision {
         command: PyCommand(decision.command),

@@ -1,8 +1,10 @@
 //! Tightness and soundness of each collision-set method on random problems (Monte Carlo).
 //!
-//! `cargo run --release -p intervade --example measure [problems]` prints the tables of
-//! `docs/methods.md`: the fraction of the truly free commands each method proves free,
-//! and the fraction of its "free" commands that in fact collide (its miss rate).
+//! `cargo run --release -p intervade --example measure [problems [method]]` prints the tables of
+//! `docs/methods.md`: the fraction of the truly free commands each method proves free
+//! (pooled over all problems, and the median over the problems whose truly free set is a
+//! strict, non-empty part of `U`: where a method's approximation decides anything), and the
+//! fraction of its "free" commands that in fact collide (its miss rate).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -23,6 +25,20 @@ struct Tally {
     proved: usize,
     proved_but_colliding: usize,
     micros: f64,
+    tests: usize,
+    /// Per problem with truly free and truly colliding samples: its share proved free.
+    shares: Vec<f64>,
+}
+
+impl Tally {
+    fn median(&mut self) -> f64 {
+        self.shares.sort_by(f64::total_cmp);
+        match self.shares.len() {
+            0 => f64::NAN,
+            n if n % 2 == 1 => self.shares[n / 2],
+            n => 0.5 * (self.shares[n / 2 - 1] + self.shares[n / 2]),
+        }
+    }
 }
 
 fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
@@ -39,8 +55,10 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
         let start = std::time::Instant::now();
         let d = decide_with(&problem.agent, &u.center(), &secondaries, &config, ws.buffers(), Some(&cost)).unwrap();
         t.micros += start.elapsed().as_secs_f64() * 1e6;
+        t.tests += d.tests;
         let results = &ws.results()[..secondaries.len()];
         let free = &ws.free_boxes()[..d.free_boxes];
+        let (mut free_here, mut proved_here) = (0, 0);
         for _ in 0..COMMANDS {
             let c = command_in(&mut rng, &u);
             let proved = match method {
@@ -58,6 +76,11 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
             t.proved += proved as usize;
             t.proved_and_truly_free += (proved && truly_free) as usize;
             t.proved_but_colliding += (proved && !truly_free) as usize;
+            free_here += truly_free as usize;
+            proved_here += (proved && truly_free) as usize;
+        }
+        if free_here > 0 && free_here < COMMANDS {
+            t.shares.push(proved_here as f64 / free_here as f64);
         }
     }
     t.micros /= problems as f64;
@@ -66,29 +89,42 @@ fn measure(method: Method, mix: Mix, problems: usize) -> Tally {
 
 fn main() {
     let problems = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(2000);
+    // Only the methods whose name contains this (all by default).
+    let only = std::env::args().nth(2).unwrap_or_default();
     let methods = [
         ("seed N=10", Method::Seed { steps: [10, 10, 10] }),
+        ("bisect N=8 (default)", Method::bisect()),
         ("bisect N=10", Method::Bisect { steps: [10, 10, 10] }),
+        ("paving eps=0.05, 256 boxes (default)", Method::paving()),
         ("paving eps=0.1", Method::Paving { eps: 0.1, max_boxes: 4096 }),
         ("paving eps=0.05", Method::Paving { eps: 0.05, max_boxes: 4096 }),
         ("paving eps=0.02", Method::Paving { eps: 0.02, max_boxes: 4096 }),
     ];
-    for (title, mix) in
-        [("static and predictable, known exactly", Mix::Exact), ("every type, with sensing bounds", Mix::All)]
-    {
+    for (title, mix) in [
+        ("static and predictable, known exactly", Mix::Exact),
+        ("harsher: known exactly, close, split collision sets, narrow gaps", Mix::Harsh),
+        ("every type, with sensing bounds", Mix::All),
+    ] {
         println!("\n{title}: {problems} problems x {COMMANDS} commands (x {MOTIONS} secondary motions)\n");
-        println!("| method | truly free proved free | proved free but colliding (miss rate) | µs per decision |");
-        println!("|---|---|---|---|");
-        for (name, method) in methods {
-            let t = measure(method, mix, problems);
+        println!(
+            "| method | truly free proved free, pooled | median per problem | proved free but colliding (miss rate) \
+             | inclusion tests per decision | µs per decision |"
+        );
+        println!("|---|---|---|---|---|---|");
+        for (name, method) in methods.into_iter().filter(|(name, _)| name.contains(only.as_str())) {
+            let mut t = measure(method, mix, problems);
+            let median = t.median();
             println!(
-                "| {name} | {:.1}% ({}/{}) | {:.2}% ({}/{}) | {:.1} |",
+                "| {name} | {:.1}% ({}/{}) | {:.1}% (of {}) | {:.2}% ({}/{}) | {:.0} | {:.1} |",
                 100.0 * t.proved_and_truly_free as f64 / t.truly_free.max(1) as f64,
                 t.proved_and_truly_free,
                 t.truly_free,
+                100.0 * median,
+                t.shares.len(),
                 100.0 * t.proved_but_colliding as f64 / t.proved.max(1) as f64,
                 t.proved_but_colliding,
                 t.proved,
+                t.tests as f64 / problems as f64,
                 t.micros
             );
         }

@@ -2,8 +2,10 @@
 
 mod bisect;
 mod paving;
+mod pieces;
 mod seed;
 
 pub use bisect::bisect_collision_box;
 pub use paving::{pave, PavingCounts};
+pub use pieces::{bisect_pieces, Pieces, MAX_PIECES, MAX_SPLITS, SPLIT_SHARE};
 pub use seed::seed_collision_box;

@@ -19,15 +19,15 @@ pub(crate) fn outside(j: &CommandBox, c: &Command) -> bool {
     (0..DIMS).any(|d| !j.get(d).contains(v[d]))
 }
 
-/// Whether `c` is outside every collision box.
+/// Whether `c` is outside every piece of every collision set.
 pub(crate) fn free_of_boxes(results: &[SecondaryResult], c: &Command) -> bool {
-    results.iter().all(|r| r.collision_box.as_ref().is_none_or(|j| outside(j, c)))
+    results.iter().all(|r| r.pieces.as_slice().iter().all(|j| outside(j, c)))
 }
 
 /// Calls `f` on candidates for the seed and bisect methods: `target` (the preferred
 /// command in `U`), `current`, braking (the least speed of `U` on the current heading: the
-/// command a cooperative protocol keeps open), the faces of each collision box around
-/// `target`, and a `grid`-point lattice over `U`.
+/// command a cooperative protocol keeps open), the faces of each piece of a collision set
+/// around `target`, and a `grid`-point lattice over `U`.
 pub(crate) fn for_each_box_candidate(
     u: &CommandBox,
     target: &Command,
@@ -39,7 +39,7 @@ pub(crate) fn for_each_box_candidate(
     f(*target);
     f(*current);
     f(braking(u, current));
-    for j in results.iter().filter_map(|r| r.collision_box.as_ref()) {
+    for j in results.iter().flat_map(|r| r.pieces.as_slice()) {
         if outside(j, target) {
             continue;
         }

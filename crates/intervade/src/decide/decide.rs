@@ -4,7 +4,7 @@ use super::candidates::{braking, for_each_box_candidate, for_each_paving_candida
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
-use crate::collision::{bisect_collision_box, pave, seed_collision_box};
+use crate::collision::{bisect_pieces, pave, seed_collision_box, Pieces};
 use crate::error::{finite, yaw, Error};
 use crate::interval::{IBox3, Inclusion};
 use crate::model::{Agent, Command, CommandBox};
@@ -83,7 +83,8 @@ pub fn decide_with<'s>(
     // each result says so: its box is all of U and its test is the preferred command's.
     if cost.is_none() && config.strategy == super::Strategy::GoalDirected {
         for r in results.iter_mut() {
-            *r = SecondaryResult { test: Inclusion::Undecided, collision_box: Some(u) };
+            (r.test, r.collision_box) = (Inclusion::Undecided, Some(u));
+            r.pieces.set_one(u);
         }
         let all_free = problem.test_each_until_not_free(&CommandBox::point(target), |j, test| results[j].test = test);
         if all_free {
@@ -118,12 +119,12 @@ pub fn decide_with<'s>(
                     first.get_or_insert(t);
                     t
                 };
-                let collision_box = if seed {
-                    seed_collision_box(&u, steps, &mut test)
+                let pieces = if seed {
+                    Pieces::one(seed_collision_box(&u, steps, &mut test))
                 } else {
-                    bisect_collision_box(&u, steps, &mut test)
+                    bisect_pieces(&u, steps, &mut test)
                 };
-                *r = SecondaryResult { test: first.unwrap_or(Inclusion::Free), collision_box };
+                *r = SecondaryResult::of_pieces(first.unwrap_or(Inclusion::Free), pieces);
             }
             for_each_box_candidate(&u, &target, &current, results, config.grid, |c| {
                 if free_of_boxes(results, &c) {
@@ -131,8 +132,9 @@ pub fn decide_with<'s>(
                 }
             });
             if config.refine && !seed {
-                // A candidate inside some collision boxes may still be free: the boxes are
-                // hulls. Test it alone against those secondaries, when it would beat the best.
+                // A candidate inside some collision boxes may still be free: the boxes enclose
+                // the collision sets. Test it alone against those secondaries, when it would
+                // beat the best.
                 for_each_box_candidate(&u, &target, &current, results, config.grid, |c| {
                     if free_of_boxes(results, &c) {
                         return;
@@ -141,7 +143,7 @@ pub fn decide_with<'s>(
                     if best.is_some_and(|(b, _)| s >= b) {
                         return;
                     }
-                    let inside = |j: usize| results[j].collision_box.as_ref().is_some_and(|b| !outside(b, &c));
+                    let inside = |j: usize| results[j].pieces.as_slice().iter().any(|b| !outside(b, &c));
                     if problem.free_of(&CommandBox::point(c), inside) {
                         best = Some((s, c));
                     }
@@ -150,7 +152,7 @@ pub fn decide_with<'s>(
         }
         Method::Paving { eps, max_boxes } => {
             for (j, r) in results.iter_mut().enumerate() {
-                *r = SecondaryResult { test: problem.test_one(&u, j), collision_box: None };
+                *r = SecondaryResult { test: problem.test_one(&u, j), ..SecondaryResult::default() };
             }
             let active = |j: usize| !results[j].test.is_free();
             let counts = pave(&u, eps, max_boxes, buffers.stack, buffers.free, |b| problem.test_all(b, active));

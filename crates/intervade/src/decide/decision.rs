@@ -1,6 +1,7 @@
 //! What a decision returns: plain data, serialisable (docs/design.md §5).
 
 use super::{Fallback, PavingCounts};
+use crate::collision::Pieces;
 use crate::interval::Inclusion;
 use crate::model::{Command, CommandBox};
 
@@ -13,13 +14,25 @@ pub struct SecondaryResult {
     pub test: Inclusion,
     /// Collision box `J_j` (seed, bisect): commands outside it are free of this secondary
     /// (proved for bisect; claimed by the seed's algorithm). `None`: all of `U` is. On the
-    /// fast path no free set is computed and this is all of `U`.
+    /// fast path no free set is computed and this is all of `U`. The hull of `pieces`.
     pub collision_box: Option<CommandBox>,
+    /// The collision set as up to `MAX_PIECES` boxes inside `collision_box` (bisect splits
+    /// a large hull, `collision::pieces`): commands in none of them are free of this
+    /// secondary, a superset of the commands outside `collision_box`. Seed and the fast
+    /// path: the one box `collision_box`; paving: none.
+    pub pieces: Pieces,
+}
+
+impl SecondaryResult {
+    /// The result of a collision set given as pieces (its hull is the collision box).
+    pub fn of_pieces(test: Inclusion, pieces: Pieces) -> Self {
+        Self { test, collision_box: pieces.hull(), pieces }
+    }
 }
 
 impl Default for SecondaryResult {
     fn default() -> Self {
-        Self { test: Inclusion::Undecided, collision_box: None }
+        Self { test: Inclusion::Undecided, collision_box: None, pieces: Pieces::EMPTY }
     }
 }
 

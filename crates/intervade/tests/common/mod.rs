@@ -8,6 +8,7 @@
 //! decided on, with an error far below its tolerance in both builds.
 #![allow(dead_code)]
 
+pub mod harsh;
 pub mod problem;
 pub mod rng;
 pub mod truth;
@@ -27,8 +28,15 @@ pub fn real(x: f64) -> Real {
     x as Real
 }
 
-/// Whether `c` is in the free set of a per-secondary collision-box method.
+/// Whether `c` is in the free set of a per-secondary collision-box method: in none of the
+/// pieces of any secondary's collision set.
 pub fn free_of_boxes(results: &[SecondaryResult], c: &Command) -> bool {
+    let v = [c.speed, c.yaw, c.pitch];
+    results.iter().all(|r| r.pieces.as_slice().iter().all(|j| (0..3).any(|d| !j.get(d).contains(v[d]))))
+}
+
+/// Whether `c` is outside every secondary's collision box (the hull of its pieces).
+pub fn free_of_hulls(results: &[SecondaryResult], c: &Command) -> bool {
     let v = [c.speed, c.yaw, c.pitch];
     results.iter().all(|r| r.collision_box.as_ref().is_none_or(|j| (0..3).any(|d| !j.get(d).contains(v[d]))))
 }

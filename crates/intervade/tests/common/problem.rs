@@ -19,6 +19,8 @@ pub enum Mix {
     All,
     /// Static and predictable secondaries known exactly (the truth is then computable).
     Exact,
+    /// Known exactly too, placed where collision sets split or leave narrow gaps (`harsh`).
+    Harsh,
 }
 
 /// One secondary as generated: its model for the core, and enough to sample true motions.
@@ -51,7 +53,7 @@ pub struct Problem {
 }
 
 /// Uniform in `[lo, hi]`, in the core's precision.
-fn uniform(rng: &mut Rng, lo: f64, hi: f64) -> Real {
+pub(super) fn uniform(rng: &mut Rng, lo: f64, hi: f64) -> Real {
     real(rng.uniform(lo, hi))
 }
 
@@ -64,7 +66,7 @@ fn box_around(rng: &mut Rng, c: Vec3, max_half: f64) -> IBox3 {
     IBox3::new(Interval::centered(c.x, h(rng)), Interval::centered(c.y, h(rng)), Interval::centered(c.z, h(rng)))
 }
 
-fn limits(rng: &mut Rng) -> Limits {
+pub(super) fn limits(rng: &mut Rng) -> Limits {
     let speed_max = uniform(rng, 0.5, 2.5);
     // A third are planar (pitch fixed at 0: a degenerate command dimension).
     let planar = rng.below(3) == 0;
@@ -79,7 +81,7 @@ fn limits(rng: &mut Rng) -> Limits {
     .unwrap()
 }
 
-fn state_within(rng: &mut Rng, position: Vec3, l: &Limits) -> AgentState {
+pub(super) fn state_within(rng: &mut Rng, position: Vec3, l: &Limits) -> AgentState {
     let pitch = uniform(rng, -wide(l.pitch_max), wide(l.pitch_max));
     let speed = uniform(rng, wide(l.speed_min), wide(l.speed_max));
     AgentState::new(position, speed, uniform(rng, -3.2, 3.2), pitch).unwrap()
@@ -95,6 +97,9 @@ impl Problem {
     /// proofs must cover it. `far = 0` draws no offset (the problems of [`Problem::random`]).
     pub fn random_at(rng: &mut Rng, mix: Mix, far: f64) -> Problem {
         let origin = if far > 0.0 { vec_in(rng, far) } else { Vec3::ZERO };
+        if let Mix::Harsh = mix {
+            return super::harsh::random(rng, origin);
+        }
         let l = limits(rng);
         let state = state_within(rng, origin, &l);
         let agent = Agent::new(state, l, uniform(rng, 0.05, 0.6)).unwrap();
@@ -134,13 +139,9 @@ fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real) 
     let dist = uniform(rng, 0.3, 3.0);
     let (yaw, pitch) = (uniform(rng, -3.2, 3.2), uniform(rng, -0.6, 0.6));
     let at = origin + Vec3::direction(yaw, pitch) * dist;
-    let kinds = match mix {
-        Mix::All => 6,
-        Mix::Exact => 3,
-    };
-    let noise = match mix {
-        Mix::All => 0.1,
-        Mix::Exact => 0.0,
+    let (kinds, noise) = match mix {
+        Mix::All => (6, 0.1),
+        Mix::Exact | Mix::Harsh => (3, 0.0),
     };
     let truth = match rng.below(kinds) {
         0 => Truth::Sphere(at),
