@@ -3,31 +3,11 @@
 //! an allocation of the asked-for size, or a silent acceptance.
 
 use intervade::{AgentState, Limits, Vec3};
-use intervade_sim::{Scenario, ScenarioError};
+use intervade_sim::Scenario;
 use intervade_swarm::{holonomic, Measured, MoverMotion, Swarm, SwarmConfig, Target};
 
-const BASE: &str = r#"
-name = "tiny"
-steps = 20
-[config]
-dt = 0.125
-[agents]
-radius = 0.5
-speed_max = 2.0
-holonomic = true
-[layout]
-kind = "circle"
-count = 4
-radius = 5.0
-"#;
-
-fn parse(text: &str) -> ScenarioError {
-    Scenario::parse("scenarios/foo.toml", text).expect_err("the scenario must be rejected")
-}
-
-fn ok(text: &str) -> Scenario {
-    Scenario::parse("scenarios/foo.toml", text).unwrap_or_else(|e| panic!("must load: {e}"))
-}
+mod common;
+use common::{ok, parse, BASE};
 
 /// `BASE` with `lines` added under `[config]`.
 fn config(lines: &str) -> String {

@@ -1,24 +1,9 @@
 //! Scenario validation: errors name the file, the field and the reason.
 
-use intervade_sim::{Scenario, ScenarioError};
+use intervade_sim::Scenario;
 
-const BASE: &str = r#"
-name = "tiny"
-[config]
-dt = 0.125
-[agents]
-radius = 0.5
-speed_max = 2.0
-holonomic = true
-[layout]
-kind = "circle"
-count = 4
-radius = 5.0
-"#;
-
-fn parse(text: &str) -> ScenarioError {
-    Scenario::parse("scenarios/foo.toml", text).expect_err("the scenario must be rejected")
-}
+mod common;
+use common::{parse, BASE};
 
 #[test]
 fn the_base_scenario_is_valid() {
