@@ -38,7 +38,7 @@ fn two_separated_regions_give_two_tight_pieces() {
         }
     };
     assert_eq!(bisect_collision_box(&u, [8, 8, 8], test), Some(u), "the hull is all of U");
-    let pieces = bisect_pieces(&u, [8, 8, 8], test);
+    let pieces = bisect_pieces(&u, [8, 8, 8], None, test);
     let covered: Real = pieces.as_slice().iter().map(volume).sum();
     assert!(covered < 0.25, "pieces {pieces:?} cover {covered} of U");
     // Every command of the regions lies in a piece (sampled on a lattice).
@@ -51,12 +51,34 @@ fn two_separated_regions_give_two_tight_pieces() {
     assert_eq!(pieces.hull().map(|h| h.yaw), Some(u.yaw));
 }
 
+/// With a focus, only a box holding it is split: between the two regions, one split frees
+/// it and nothing more is split; outside the hull, nothing is.
+#[test]
+fn only_a_box_holding_the_focus_is_split() {
+    let u = unit_cube();
+    let yaw = |lo: Real, hi: Real| CommandBox { yaw: Interval::new(lo, hi).unwrap(), ..u };
+    let exact = |regions: [CommandBox; 2]| {
+        move |b: &CommandBox| if regions.iter().any(|r| meets(b, r)) { Inclusion::Undecided } else { Inclusion::Free }
+    };
+    let apart = exact([yaw(0.0, 0.1), yaw(0.9, 1.0)]);
+    let between = Command::new(0.5, 0.5, 0.5);
+    let focused = bisect_pieces(&u, [8, 8, 8], Some(&between), apart);
+    assert_eq!(focused.as_slice().len(), 2, "{focused:?}");
+    assert!(focused.as_slice().iter().all(|b| !b.contains(&between)), "the focus is freed: {focused:?}");
+    let near = exact([yaw(0.0, 0.1), yaw(0.4, 0.5)]);
+    let hull = bisect_collision_box(&u, [8, 8, 8], near).unwrap();
+    let beyond = Command::new(0.5, 0.9, 0.5);
+    assert!(!hull.contains(&beyond));
+    assert!(bisect_pieces(&u, [8, 8, 8], None, near).as_slice().len() >= 2, "without a focus, the hull splits");
+    assert_eq!(bisect_pieces(&u, [8, 8, 8], Some(&beyond), near).as_slice(), &[hull]);
+}
+
 /// A wall filling the box's middle is not split: its centre is not free, one test decides.
 #[test]
 fn a_box_filled_at_its_centre_is_not_split() {
     let u = unit_cube();
     let mut calls = 0;
-    let pieces = bisect_pieces(&u, [8, 8, 8], |b| {
+    let pieces = bisect_pieces(&u, [8, 8, 8], None, |b| {
         calls += 1;
         if b.speed.hi < 0.5 {
             Inclusion::Free
@@ -74,7 +96,7 @@ fn the_work_bound_is_reached() {
     let u = unit_cube();
     for steps in [[8, 8, 8], [3, 7, 2], [0, 5, 0]] {
         let mut calls = 0;
-        let pieces = bisect_pieces(&u, steps, |b| {
+        let pieces = bisect_pieces(&u, steps, None, |b| {
             calls += 1;
             if (0..3).all(|d| b.get(d).is_point()) {
                 Inclusion::Free

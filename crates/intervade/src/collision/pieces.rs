@@ -8,6 +8,9 @@
 //! box holds at least [`SPLIT_SHARE`] of `U`'s volume and its centre is proved free. The
 //! centre is where the cut goes: a box whose collision set fills its middle (a wall ahead)
 //! gains little from halving and is not split, for one test; measured in `docs/methods.md`.
+//! Given a *focus* (the command the strategy wants most: goal-directed, the preferred one),
+//! only a box holding the focus is split: elsewhere the hull costs the choice little that
+//! the refinement would not recover, and a crowd's decisions pay two bisections per split.
 //!
 //! Soundness. Bisection of a box `B` leaves `J ⊆ B` with every command of `B` outside `J`
 //! proved free, or proves all of `B` free. Halving a box `J` gives two closed halves
@@ -22,7 +25,7 @@
 
 use super::bisect_collision_box;
 use crate::interval::{Inclusion, Interval};
-use crate::model::{CommandBox, DIMS};
+use crate::model::{Command, CommandBox, DIMS};
 use crate::real::Real;
 
 /// Most boxes of one secondary's collision set.
@@ -106,14 +109,21 @@ impl PartialEq for Pieces {
     }
 }
 
-/// Bisect's collision set of one secondary as [`Pieces`] (see the module documentation).
-pub fn bisect_pieces(u: &CommandBox, steps: [usize; DIMS], mut test: impl FnMut(&CommandBox) -> Inclusion) -> Pieces {
+/// Bisect's collision set of one secondary as [`Pieces`], splitting only boxes that hold
+/// `focus` when one is given (see the module documentation).
+pub fn bisect_pieces(
+    u: &CommandBox,
+    steps: [usize; DIMS],
+    focus: Option<&Command>,
+    mut test: impl FnMut(&CommandBox) -> Inclusion,
+) -> Pieces {
     let mut pieces = Pieces::one(bisect_collision_box(u, steps, &mut test));
     let share =
         |b: &CommandBox| (0..DIMS).filter(|&d| !u.get(d).is_point()).map(|d| relative(b, u, d)).product::<Real>();
+    let wanted = |b: &CommandBox| focus.is_none_or(|c| b.contains(c));
     for _ in 0..MAX_SPLITS {
-        let Some((i, largest)) = pieces.as_slice().iter().map(share).enumerate().max_by(|a, b| a.1.total_cmp(&b.1))
-        else {
+        let candidates = pieces.as_slice().iter().enumerate().filter(|(_, b)| wanted(b));
+        let Some((i, largest)) = candidates.map(|(i, b)| (i, share(b))).max_by(|a, b| a.1.total_cmp(&b.1)) else {
             break;
         };
         // Ties go to yaw, then speed: collision sets split along the bearing (`max_by`

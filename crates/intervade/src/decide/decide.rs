@@ -112,6 +112,10 @@ pub fn decide_with<'s>(
     match config.method {
         Method::Seed { steps } | Method::Bisect { steps } => {
             let seed = matches!(config.method, Method::Seed { .. });
+            // Goal-directed, the preferred command is what the choice wants most: only the
+            // boxes that hold it are split (`collision::pieces`).
+            let goal_directed = cost.is_none() && config.strategy == super::Strategy::GoalDirected;
+            let focus = goal_directed.then_some(target);
             for (j, r) in results.iter_mut().enumerate() {
                 let mut first = None;
                 let mut test = |b: &CommandBox| {
@@ -122,7 +126,7 @@ pub fn decide_with<'s>(
                 let pieces = if seed {
                     Pieces::one(seed_collision_box(&u, steps, &mut test))
                 } else {
-                    bisect_pieces(&u, steps, &mut test)
+                    bisect_pieces(&u, steps, focus.as_ref(), &mut test)
                 };
                 *r = SecondaryResult::of_pieces(first.unwrap_or(Inclusion::Free), pieces);
             }
