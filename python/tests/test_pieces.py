@@ -55,13 +55,13 @@ def test_the_tests_stay_within_the_work_bound() -> None:
 
 def test_only_a_box_holding_the_focus_is_split() -> None:
     # Goal-directed, the preferred command (toward the sphere behind) is the focus: the hull
-    # holding it is split, and no more work is spent than without a focus (a user cost).
+    # holding it is split, and into no more pieces than without a focus (a user cost).
     agent, around = holonomic_behind()
     blocked = iv.Command(2.0, math.pi)
     config = iv.Config(horizon=4 * DT)
     focused = iv.decide(agent, blocked, around, config)
     free = iv.decide(agent, blocked, around, config, cost=lambda c: 0.0)
     assert not focused.preferred_free and len(focused.results[0].pieces) >= 2
-    assert focused.tests <= free.tests
+    assert len(focused.results[0].pieces) <= len(free.results[0].pieces)
     c = focused.command
     assert focused.proved_free and all(not p.contains(c) for p in focused.results[0].pieces)
