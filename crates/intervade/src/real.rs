@@ -93,6 +93,14 @@ pub(crate) fn fma(x: Real, y: Real, z: Real) -> Real {
     precision::fma(x, y, z)
 }
 
+/// The bit pattern of `x` as a `u64` in both precisions: a key that tells apart every value
+/// (`-0` from `0` too), for the memos of sines and cosines.
+#[allow(clippy::useless_conversion)] // The identity in the `f64` build.
+#[inline]
+pub(crate) fn bits_key(x: Real) -> u64 {
+    x.to_bits().into()
+}
+
 /// `x` limited to `[lo, hi]` (`lo <= hi`). Unlike `f64::clamp` it never panics, so no float
 /// formatting is linked into embedded builds; a NaN `x` gives `lo`.
 #[inline]

@@ -1,12 +1,13 @@
 //! The façade: one primary, its secondaries, a configuration → one command (docs/design.md §5).
 
 use super::candidates::{braking, for_each_box_candidate, for_each_paving_candidate, free_of_boxes, outside};
+use super::fast_path::cull_and_try;
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
 use crate::collision::{bisect_collision_box, pave, seed_collision_box};
 use crate::error::{finite, yaw, Error};
-use crate::interval::{IBox3, Inclusion};
+use crate::interval::Inclusion;
 use crate::model::{Agent, Command, CommandBox};
 use crate::real::Real;
 use crate::secondary::Secondary;
@@ -43,64 +44,46 @@ pub fn decide_with<'s>(
     if n > buffers.prepared.len() || n > buffers.results.len() {
         return Err(Error::new("secondaries", "more secondaries than the buffers' capacity"));
     }
-    // Broad phase: a secondary whose coarse bounds stay out of the primary's reach over the
-    // horizon is free of every command and is not prepared (its slot stays `None`). The
-    // factor 1.000001 (1 + 2^-20 = 1 + 8ε in `f32`) exceeds the relative error of the
-    // products and sums below (at most 7 roundings of ε/2 for the squared reach) in both
-    // precisions.
-    let primary_reach = IBox3::centered(agent.state.position, agent.limits.speed_max * config.horizon * 1.000001);
-    for (slot, s) in buffers.prepared.iter_mut().zip(secondaries) {
-        let reach = (agent.radius + s.radius + config.margin) * 1.000001;
-        let far = s.coarse_bounds(config.horizon).is_some_and(|b| (primary_reach - b).norm2_lower() > reach * reach);
-        if far {
-            *slot = None;
-        } else {
-            s.prepare_into(config.horizon, slot)?;
-        }
-    }
-    let u = agent.admissible(config.dt)?;
-    let mut problem = Problem::new(agent, config, &buffers.prepared[..n]);
+    // The admissible box's error is reported after the secondaries' (their preparation ran first).
+    let admissible = agent.admissible(config.dt).map(|u| (u, u.clamp(preferred)));
     let results = &mut buffers.results[..n];
-    let target = u.clamp(preferred);
+    // Fast path: the preferred command itself is proved free. No free set is computed, so
+    // each result says so: its box is all of U and its test is the preferred command's.
+    let fast = cost.is_none() && config.strategy == super::Strategy::GoalDirected;
+    let preferred_box = admissible.as_ref().ok().filter(|_| fast).map(|(u, target)| {
+        for r in results.iter_mut() {
+            *r = SecondaryResult { test: Inclusion::Undecided, collision_box: Some(*u) };
+        }
+        CommandBox::point(*target)
+    });
+    let fast = cull_and_try(agent, secondaries, config, &mut buffers.prepared[..n], results, preferred_box.as_ref())?;
+    let (u, target) = admissible?;
+    let mut decision = Decision {
+        command: target,
+        proved_free: fast.all_free,
+        fallback: None,
+        admissible: u,
+        tests: fast.tests,
+        free_boxes: 0,
+        paving: None,
+        preferred_free: fast.all_free,
+    };
+    if fast.all_free {
+        return Ok(decision);
+    }
     let current = u.clamp(&Command::new(agent.state.speed, agent.state.yaw, agent.state.pitch));
-    let ctx = CostContext { preferred: preferred.velocity(), current: current.velocity() };
+    let ctx = CostContext::new(preferred.velocity(), current.velocity());
     let score = |p: &Problem, c: &Command| match cost {
         Some(f) => f(c),
         None => builtin_cost(config.strategy, &ctx, c, || p.clearance(c, Real::NEG_INFINITY)),
     };
-    let mut decision = Decision {
-        command: target,
-        proved_free: false,
-        fallback: None,
-        admissible: u,
-        tests: 0,
-        free_boxes: 0,
-        paving: None,
-        preferred_free: false,
-    };
-
-    // Fast path: the preferred command itself is proved free. No free set is computed, so
-    // each result says so: its box is all of U and its test is the preferred command's.
-    if cost.is_none() && config.strategy == super::Strategy::GoalDirected {
-        for r in results.iter_mut() {
-            *r = SecondaryResult { test: Inclusion::Undecided, collision_box: Some(u) };
-        }
-        let all_free = problem.test_each_until_not_free(&CommandBox::point(target), |j, test| results[j].test = test);
-        if all_free {
-            decision.proved_free = true;
-            decision.preferred_free = true;
-            decision.tests = problem.tests;
-            return Ok(decision);
-        }
-    }
 
     // Many tests are coming: cache each secondary's enclosures of the first time slices.
-    let tests_so_far = problem.tests;
     for p in buffers.prepared[..n].iter_mut().flatten() {
         p.cache_slices(config.horizon);
     }
-    let mut problem = Problem::new(agent, config, &buffers.prepared[..n]);
-    problem.tests = tests_so_far;
+    let mut problem = Problem::new(agent, config, &u, &buffers.prepared[..n]);
+    problem.tests = fast.tests;
     let mut best: Option<(Real, Command)> = None;
     let mut consider = |p: &Problem, c: Command| {
         let s = score(p, &c);

@@ -1,10 +1,12 @@
 //! The decision: free set, strategy, fallback (docs/design.md §5).
 
+mod angle_memo;
 mod candidates;
 mod config;
 #[allow(clippy::module_inception)]
 mod decide;
 mod decision;
+mod fast_path;
 mod problem;
 mod strategy_cost;
 mod workspace;

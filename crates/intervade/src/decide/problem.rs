@@ -1,9 +1,11 @@
 //! One decision's problem: the primary, its prepared secondaries, and the tests on them.
 
 use super::{Config, Continuation};
-use crate::inclusion::{clearance_motion_secondary, test_motion_secondary, PrimaryMotion, TimeBisection};
-use crate::interval::{IBox3, Inclusion, Interval};
-use crate::model::{direction_enclosure, Agent, BrakingPath, Command, CommandBox, Limits, Vec3};
+use crate::inclusion::{
+    clearance_motion_secondary, test_free_or_not, test_motion_secondary, PrimaryMotion, TimeBisection,
+};
+use crate::interval::{IBox3, Inclusion, Interval, SinCosMemo};
+use crate::model::{direction_enclosure, direction_from, Agent, BrakingPath, Command, CommandBox, Limits, Vec3};
 use crate::real::Real;
 use crate::secondary::Prepared;
 
@@ -36,13 +38,24 @@ pub(crate) struct Problem<'a, 's> {
     /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`).
     braking: Option<(Real, Limits)>,
     pub(crate) secondaries: &'a [Option<Prepared<'s>>],
+    /// `U`: its tests are the ones a decision reports.
+    admissible: CommandBox,
     pub(crate) tests: usize,
     /// Direction enclosure of the last (yaw, pitch) pair: bisection along speed reuses it.
     direction: Option<(Interval, Interval, IBox3)>,
+    /// Sines and cosines of the last yaws and pitches: bisection along one of them keeps the
+    /// other, and each of its boxes shares an end with the one before.
+    yaw_trig: SinCosMemo,
+    pitch_trig: SinCosMemo,
 }
 
 impl<'a, 's> Problem<'a, 's> {
-    pub(crate) fn new(agent: &Agent, config: &Config, secondaries: &'a [Option<Prepared<'s>>]) -> Self {
+    pub(crate) fn new(
+        agent: &Agent,
+        config: &Config,
+        admissible: &CommandBox,
+        secondaries: &'a [Option<Prepared<'s>>],
+    ) -> Self {
         Self {
             position: agent.state.position,
             radius: agent.radius,
@@ -51,8 +64,11 @@ impl<'a, 's> Problem<'a, 's> {
             time: config.time,
             braking: (config.continuation == Continuation::Brake).then_some((config.dt, agent.limits)),
             secondaries,
+            admissible: *admissible,
             tests: 0,
             direction: None,
+            yaw_trig: SinCosMemo::new(),
+            pitch_trig: SinCosMemo::new(),
         }
     }
 
@@ -64,7 +80,7 @@ impl<'a, 's> Problem<'a, 's> {
         let direction = match self.direction {
             Some((yaw, pitch, d)) if yaw == b.yaw && pitch == b.pitch => d,
             _ => {
-                let d = direction_enclosure(b.yaw, b.pitch);
+                let d = direction_from(self.yaw_trig.sin_cos(b.yaw), self.pitch_trig.sin_cos(b.pitch));
                 self.direction = Some((b.yaw, b.pitch, d));
                 d
             }
@@ -81,34 +97,27 @@ impl<'a, 's> Problem<'a, 's> {
         self.braking.map(|(hold, limits)| braking_path(self.position, &limits, b, direction, hold))
     }
 
-    /// The inclusion test of box `b` against secondary `j`.
+    /// The inclusion test of box `b` against secondary `j`. Its outcome is exact for `U`, the
+    /// test a decision reports (`SecondaryResult::test`); of any other box seed and bisect ask
+    /// only whether it is free, and a box not proved free may then be `Undecided` where the
+    /// whole test would say `Colliding` (`test_free_or_not`).
     pub(crate) fn test_one(&mut self, b: &CommandBox, j: usize) -> Inclusion {
+        // A culled secondary is free of every box: no motion to compute.
+        if self.secondaries[j].is_none() {
+            return Inclusion::Free;
+        }
         let motion = self.motion(b);
-        self.test_motion(&motion, j)
+        let exact = *b == self.admissible;
+        self.test_motion(&motion, j, exact)
     }
 
-    fn test_motion(&mut self, motion: &PrimaryMotion, j: usize) -> Inclusion {
+    /// The test of `motion` against secondary `j`: exact, or (`exact` false) exact only in
+    /// whether it is `Free`.
+    fn test_motion(&mut self, motion: &PrimaryMotion, j: usize, exact: bool) -> Inclusion {
         let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
         self.tests += 1;
-        test_motion_secondary(motion, s, self.reach(s), self.horizon, self.time)
-    }
-
-    /// The test of box `b` against each secondary in turn, written by `record`, stopping
-    /// (and returning false) at the first that is not free.
-    pub(crate) fn test_each_until_not_free(
-        &mut self,
-        b: &CommandBox,
-        mut record: impl FnMut(usize, Inclusion),
-    ) -> bool {
-        let motion = self.motion(b);
-        for j in 0..self.secondaries.len() {
-            let t = self.test_motion(&motion, j);
-            record(j, t);
-            if !t.is_free() {
-                return false;
-            }
-        }
-        true
+        let test = if exact { test_motion_secondary } else { test_free_or_not };
+        test(motion, s, self.reach(s), self.horizon, self.time)
     }
 
     /// The conjunction over the secondaries `j` with `active(j)`, stopping at the first `0`.
@@ -117,7 +126,8 @@ impl<'a, 's> Problem<'a, 's> {
         let mut all = Inclusion::Free;
         for j in 0..self.secondaries.len() {
             if active(j) {
-                all = all.and(self.test_motion(&motion, j));
+                // The paving drops colliding boxes: their outcome must be exact.
+                all = all.and(self.test_motion(&motion, j, true));
                 if all == Inclusion::Colliding {
                     break;
                 }
@@ -130,7 +140,7 @@ impl<'a, 's> Problem<'a, 's> {
     /// first that is not.
     pub(crate) fn free_of(&mut self, b: &CommandBox, active: impl Fn(usize) -> bool) -> bool {
         let motion = self.motion(b);
-        (0..self.secondaries.len()).filter(|&j| active(j)).all(|j| self.test_motion(&motion, j).is_free())
+        (0..self.secondaries.len()).filter(|&j| active(j)).all(|j| self.test_motion(&motion, j, false).is_free())
     }
 
     /// Lower bound of the smallest clearance of command `c` over all secondaries (m); stops

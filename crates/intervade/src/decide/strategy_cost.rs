@@ -1,5 +1,6 @@
 //! The built-in strategies as costs over candidate commands (lower is better).
 
+use super::angle_memo::AngleMemo;
 use super::Strategy;
 use crate::model::{Command, Vec3};
 use crate::real::{per_precision, Real};
@@ -15,8 +16,20 @@ const HEADING: Real = 0.01;
 
 /// What the built-in costs compare against.
 pub(crate) struct CostContext {
-    pub(crate) preferred: Vec3,
-    pub(crate) current: Vec3,
+    preferred: Vec3,
+    /// `|preferred|`, which every goal-directed cost reads.
+    preferred_speed: Real,
+    current: Vec3,
+    /// The candidates' directions share their angles.
+    angles: AngleMemo,
+}
+
+impl CostContext {
+    /// The costs against the preferred and the current velocity.
+    pub(crate) fn new(preferred: Vec3, current: Vec3) -> Self {
+        let preferred_speed = crate::real::sqrt(preferred.dot(preferred));
+        Self { preferred, preferred_speed, current, angles: AngleMemo::new() }
+    }
 }
 
 /// Cost of `c` under `strategy`; `clearance` is only called by `MostClearance`.
@@ -26,8 +39,8 @@ pub(crate) fn builtin_cost(
     c: &Command,
     clearance: impl FnOnce() -> Real,
 ) -> Real {
-    // One sine and cosine pair per candidate: the direction serves the velocity and the heading.
-    let direction = Vec3::direction(c.yaw, c.pitch);
+    // One direction per candidate: it serves the velocity and the heading.
+    let direction = ctx.angles.direction(c.yaw, c.pitch);
     let v = direction * c.speed;
     let to = |w: Vec3| {
         let d = v - w;
@@ -37,7 +50,7 @@ pub(crate) fn builtin_cost(
         Strategy::GoalDirected => {
             // |p|²·|d(c) − p/|p||² = |(|p|·d(c)) − p|²: the heading's miss at the preferred speed.
             let p = ctx.preferred;
-            let d = direction * crate::real::sqrt(p.dot(p));
+            let d = direction * ctx.preferred_speed;
             to(p) + HEADING * (d - p).dot(d - p)
         }
         // Speed first; the goal distance only breaks near-ties.

@@ -66,25 +66,59 @@ pub fn test_motion_secondary(
     horizon: Real,
     budget: TimeBisection,
 ) -> Inclusion {
-    bisect_time(primary, secondary, reach, horizon, budget).0
+    bisect_time(primary, secondary, reach, horizon, budget, false).0
 }
 
-/// [`test_motion_secondary`], and the number of slices it evaluated.
+/// [`test_motion_secondary`] for a caller that asks only whether the box is free: `Free`
+/// exactly when that test gives `Free`, but it stops at the first slice that stays undecided
+/// (then no outcome but `Free` is excluded, and none but `Free` is asked for), so a box it
+/// does not prove free may be `Undecided` where the whole bisection would find a colliding
+/// slice.
+pub(crate) fn test_free_or_not(
+    primary: &PrimaryMotion,
+    secondary: &Prepared,
+    reach: Real,
+    horizon: Real,
+    budget: TimeBisection,
+) -> Inclusion {
+    bisect_time(primary, secondary, reach, horizon, budget, true).0
+}
+
+/// [`test_motion_secondary`] (or, with `free_only`, [`test_free_or_not`]), and the number of
+/// slices it evaluated.
 fn bisect_time(
     primary: &PrimaryMotion,
     secondary: &Prepared,
     reach: Real,
     horizon: Real,
     budget: TimeBisection,
+    free_only: bool,
+) -> (Inclusion, usize) {
+    let max = budget.max_slices.clamp(1, MAX_SLICES);
+    let run = (primary, secondary, reach, horizon, max, free_only);
+    // The stack never holds more than `max` slices (see `bisect_time_within`): a stack sized to
+    // the budget is not a kilobyte to clear per test.
+    match max {
+        ..=4 => bisect_time_within::<4>(run),
+        5..=8 => bisect_time_within::<8>(run),
+        9..=16 => bisect_time_within::<16>(run),
+        _ => bisect_time_within::<MAX_SLICES>(run),
+    }
+}
+
+/// The time bisection with a stack of `N >= max` slices. A split pops one slice and pushes
+/// two only while `evaluations + pending + 2 <= max`, so the stack then holds at most
+/// `max - evaluations <= max - 1` slices, and at first one.
+fn bisect_time_within<const N: usize>(
+    (primary, secondary, reach, horizon, max, free_only): (&PrimaryMotion, &Prepared, Real, Real, usize, bool),
 ) -> (Inclusion, usize) {
     let reach2_up = up(reach * reach);
     let reach2_down = down(reach * reach);
     // (t0, t1, node): node is the slice's index in the dyadic tree of [0, horizon].
-    let mut stack = [(0.0, 0.0, 0usize); MAX_SLICES + 1];
+    let mut stack = [(0.0, 0.0, 0usize); N];
     stack[0] = (0.0, horizon, 0);
     let mut len = 1;
     let mut evaluations = 0;
-    let max = budget.max_slices.clamp(1, MAX_SLICES);
     let mut undecided = false;
     while len > 0 {
         len -= 1;
@@ -98,9 +132,19 @@ fn bisect_time(
                 // Split within the budget, unless the midpoint rounds to an end (a slice a
                 // few ulps long): its halves would be copies of it.
                 if evaluations + len + 2 <= max && t0 < m && m < t1 {
-                    stack[len] = (m, t1, 2 * node + 2);
-                    stack[len + 1] = (t0, m, 2 * node + 1);
+                    let (earlier, later) = ((t0, m, 2 * node + 1), (m, t1, 2 * node + 2));
+                    // Each half may split only if `evaluations + len + 4 <= max`, whichever
+                    // comes first (the second is tested one evaluation later, with one slice
+                    // less pending), unless the first split. So if they cannot, the order
+                    // changes no outcome: then the later half, which a mover's growing reach
+                    // leaves undecided more often, goes first, and a test asking only whether
+                    // the box is free may stop there. Otherwise the earlier half goes first.
+                    let leaves = evaluations + len + 4 > max;
+                    (stack[len], stack[len + 1]) = if leaves { (earlier, later) } else { (later, earlier) };
                     len += 2;
+                } else if free_only {
+                    // An undecided leaf: the outcome is not `Free`, whatever the rest gives.
+                    return (Inclusion::Undecided, evaluations);
                 } else {
                     undecided = true;
                 }
@@ -149,15 +193,13 @@ fn projection_lower_affine(q: &Affine, a: &Affine, n: Vec3, t0: Real, t1: Real) 
     down(base + down(slope * up(t1 - t0)).min(0.0))
 }
 
-fn relative_box(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real, node: usize) -> (IBox3, Affine) {
-    let a = s.enclose_slice(node, t0, t1);
+fn relative_box(p: &PrimaryMotion, a: &Affine, t0: Real, t1: Real) -> IBox3 {
     let tau = up(t1 - t0);
-    let x = IBox3::new(
+    IBox3::new(
         relative_interval(p.position.x, p.velocity.x, a.base.x, a.rate.x, t0, t1, tau),
         relative_interval(p.position.y, p.velocity.y, a.base.y, a.rate.y, t0, t1, tau),
         relative_interval(p.position.z, p.velocity.z, a.base.z, a.rate.z, t0, t1, tau),
-    );
-    (x, a)
+    )
 }
 
 /// `{p + t·v − b − τ·w : t ∈ [t0, t1], τ ∈ [0, tau], v, b, w in their intervals}` on one axis.
@@ -193,8 +235,17 @@ fn slice(
         let x = relative_box_affine(&q, &a, t0, t1);
         return classify(x, reach2_up, reach2_down, |n| projection_lower_affine(&q, &a, n, t0, t1));
     }
-    let (x, a) = relative_box(p, s, t0, t1, node);
-    classify(x, reach2_up, reach2_down, |n| projection_lower(p, &a, n, t0, t1))
+    // Read in place when cached: an enclosure is twelve numbers.
+    let computed;
+    let a = match s.cached_slice(node) {
+        Some(a) => a,
+        None => {
+            computed = s.enclose(t0, t1);
+            &computed
+        }
+    };
+    let x = relative_box(p, a, t0, t1);
+    classify(x, reach2_up, reach2_down, |n| projection_lower(p, a, n, t0, t1))
 }
 
 /// The slice's outcome from the relative box `x` and a lower bound of `n · X`.
@@ -224,12 +275,15 @@ fn classify(x: IBox3, reach2_up: Real, reach2_down: Real, lower_along: impl FnOn
 fn projection_lower(p: &PrimaryMotion, a: &Affine, n: Vec3, t0: Real, t1: Real) -> Real {
     let np = IBox3::point(p.position).support_min(n);
     let base = down(np - a.base.support_max(n));
-    let m_v = Interval::point(p.velocity.support_min(n));
-    let m_w = Interval::point(a.rate.support_max(n));
-    let (t0i, t1i) = (Interval::point(t0), Interval::point(t1));
-    let f0 = t0i * m_v;
-    let f1 = t1i * m_v - (t1i - t0i) * m_w;
-    down(base + f0.lo.min(f1.lo))
+    let m_v = p.velocity.support_min(n);
+    let m_w = a.rate.support_max(n);
+    // t0·m_v and t1·m_v − (t1 − t0)·m_w, rounded down: t1 − t0 lies in [down, up] of its
+    // rounding, and its product with m_w is largest at the upper end when m_w >= 0, else at
+    // the lower one (rounding is monotone).
+    let f0 = down(t0 * m_v);
+    let span = if m_w >= 0.0 { up(t1 - t0) } else { down(t1 - t0) };
+    let f1 = down(down(t1 * m_v) - up(span * m_w));
+    down(base + f0.min(f1))
 }
 
 /// Lower bound of `|X(t)|` over the slice: the better of the box and projection bounds.
@@ -239,7 +293,8 @@ fn slice_distance_lower(p: &PrimaryMotion, s: &Prepared, t0: Real, t1: Real) -> 
         let x = relative_box_affine(&q, &a, t0, t1);
         return distance_lower(x, |n| projection_lower_affine(&q, &a, n, t0, t1));
     }
-    let (x, a) = relative_box(p, s, t0, t1, usize::MAX);
+    let a = s.enclose(t0, t1);
+    let x = relative_box(p, &a, t0, t1);
     distance_lower(x, |n| projection_lower(p, &a, n, t0, t1))
 }
 
@@ -292,7 +347,7 @@ mod tests {
         let primary = super::PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::ZERO, then: None };
         let s = Secondary::sphere(Vec3::new(1.0, 0.0, 0.0), 0.0).unwrap().prepare(horizon).unwrap();
         let budget = super::TimeBisection { max_slices: super::MAX_SLICES };
-        let (inclusion, evaluations) = super::bisect_time(&primary, &s, 1.0, horizon, budget);
+        let (inclusion, evaluations) = super::bisect_time(&primary, &s, 1.0, horizon, budget, false);
         (evaluations, inclusion)
     }
 

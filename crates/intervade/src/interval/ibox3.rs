@@ -42,6 +42,11 @@ impl IBox3 {
     /// Componentwise product by an interval scalar.
     #[inline]
     pub fn mul_interval(self, k: Interval) -> Self {
+        if k.lo >= 0.0 && k.hi <= Real::MAX {
+            // Speeds and times: a finite `k >= 0`, the common case, takes two products a side.
+            let m = |i: Interval| i.mul_nonnegative(k);
+            return Self { x: m(self.x), y: m(self.y), z: m(self.z) };
+        }
         Self { x: self.x * k, y: self.y * k, z: self.z * k }
     }
 

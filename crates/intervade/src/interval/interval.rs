@@ -161,6 +161,21 @@ impl Interval {
         Some(Self { lo: down(min4(q)), hi: up(max4(q)) })
     }
 
+    /// `self * k` for a finite `k` with `k.lo >= 0`, bit for bit, in two products: with `k >= 0`
+    /// the least corner product is `lo·k.lo` if `lo >= 0`, else `lo·k.hi`, and the greatest
+    /// `hi·k.hi` if `hi >= 0`, else `hi·k.lo` (rounding is monotone, so the same holds of the
+    /// rounded products). A non-finite `self` (a product could be `0·∞`) takes `*`.
+    #[inline]
+    pub(crate) fn mul_nonnegative(self, k: Interval) -> Self {
+        debug_assert!(k.lo >= 0.0 && k.hi <= Real::MAX);
+        if !(self.lo >= -Real::MAX && self.hi <= Real::MAX) {
+            return self * k;
+        }
+        let lo = if self.lo >= 0.0 { self.lo * k.lo } else { self.lo * k.hi };
+        let hi = if self.hi >= 0.0 { self.hi * k.hi } else { self.hi * k.lo };
+        Self { lo: down(lo), hi: up(hi) }
+    }
+
     /// Multiply by a non-negative scalar known exactly.
     #[inline]
     pub fn scale(self, k: Real) -> Self {

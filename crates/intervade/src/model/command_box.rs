@@ -134,8 +134,12 @@ impl CommandBox {
 /// Enclosure of the unit directions `d(yaw, pitch)` over the two intervals.
 #[inline]
 pub fn direction_enclosure(yaw: Interval, pitch: Interval) -> IBox3 {
-    let (sy, cy) = yaw.sin_cos();
-    let (sp, cp) = pitch.sin_cos();
+    direction_from(yaw.sin_cos(), pitch.sin_cos())
+}
+
+/// The direction enclosure from the sines and cosines of yaw and pitch.
+#[inline]
+pub(crate) fn direction_from((sy, cy): (Interval, Interval), (sp, cp): (Interval, Interval)) -> IBox3 {
     IBox3::new(cp * cy, cp * sy, sp)
 }
 

@@ -13,6 +13,7 @@ mod vec3;
 pub use braking::BrakingPath;
 pub use closest_approach::min_distance_linear;
 pub use command::{Command, MAX_YAW};
+pub(crate) use command_box::direction_from;
 pub(crate) use command_box::validate_interval;
 pub use command_box::{direction_enclosure, CommandBox, DIMS};
 pub use contact::contact_distance;

@@ -5,6 +5,7 @@ mod cooperative;
 mod obstacle;
 mod predictable;
 mod random;
+mod reach_ball;
 #[allow(clippy::module_inception)]
 mod secondary;
 
@@ -13,4 +14,5 @@ pub use cooperative::Cooperative;
 pub use obstacle::Obstacle;
 pub use predictable::{ConstantVelocity, Waypoint, Waypoints};
 pub use random::{RandomMover, Reach, SensedState, MAX_STEPS};
+pub(crate) use reach_ball::ReachBall;
 pub use secondary::{Motion, Prepared, Secondary};

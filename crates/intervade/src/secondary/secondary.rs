@@ -1,6 +1,7 @@
 //! A secondary agent: how it may move, and its radius.
 
-use super::{Affine, ConstantVelocity, Cooperative, Obstacle, RandomMover, Reach, SensedState, Waypoints};
+use super::random::step_count;
+use super::{Affine, ConstantVelocity, Cooperative, Obstacle, RandomMover, Reach, ReachBall, SensedState, Waypoints};
 use crate::error::{non_negative, Error};
 use crate::interval::{IBox3, Interval};
 use crate::model::{AgentState, BrakingPath, Limits, Vec3};
@@ -98,25 +99,38 @@ impl<'a> Secondary<'a> {
     /// the broad phase of one decision (docs/design.md §6). `None` when no cheap bound is known.
     pub fn coarse_bounds(&self, horizon: Real) -> Option<IBox3> {
         let h = Interval::new_unchecked(0.0, horizon);
-        let ball = |b: IBox3, speed: Real| {
-            // Any motion at speed <= speed_max stays within that distance, on every axis.
-            let r = Interval::point(speed) * Interval::point(horizon);
-            IBox3::new(
-                b.x + Interval::new_unchecked(-r.hi, r.hi),
-                b.y + Interval::new_unchecked(-r.hi, r.hi),
-                b.z + Interval::new_unchecked(-r.hi, r.hi),
-            )
-        };
         match &self.motion {
             Motion::Static(o) => Some(o.bounds()),
             Motion::ConstantVelocity(cv) => Some(cv.position + cv.velocity.mul_interval(h)),
             Motion::Waypoints(_) => None,
-            Motion::Random(r) => Some(ball(r.state.position, r.limits.speed_max)),
-            Motion::Cooperative(c) => {
-                let shared = c.shared.map_or(0.0, |s| s.speed);
-                Some(ball(c.mover.state.position, c.mover.limits.speed_max.max(shared)))
-            }
+            Motion::Random(_) | Motion::Cooperative(_) => self.reach_ball().map(|b| b.bounds(horizon)),
         }
+    }
+
+    /// For a random or cooperative mover, where its speed limit alone keeps it: what the
+    /// broad phase and the fast path's first test use before (or instead of) preparing it.
+    pub(crate) fn reach_ball(&self) -> Option<ReachBall> {
+        match &self.motion {
+            Motion::Random(r) => Some(ReachBall { position: r.state.position, speed: r.limits.speed_max }),
+            Motion::Cooperative(c) => {
+                // Its shared command may be faster than its limit (it is held one step).
+                let shared = c.shared.map_or(0.0, |s| s.speed);
+                Some(ReachBall { position: c.mover.state.position, speed: c.mover.limits.speed_max.max(shared) })
+            }
+            _ => None,
+        }
+    }
+
+    /// The error [`Secondary::prepare_into`] would return for `horizon`, without preparing:
+    /// for a secondary whose preparation a proof made unnecessary.
+    pub(crate) fn check_horizon(&self, horizon: Real) -> Result<(), Error> {
+        let dt = match &self.motion {
+            Motion::Random(r) => r.dt,
+            // A braking cooperative neighbour is prepared as its path, for any horizon.
+            Motion::Cooperative(c) if !(c.brakes_after && c.shared.is_some()) => c.mover.dt,
+            _ => return Ok(()),
+        };
+        step_count(horizon, dt).map(drop)
     }
 
     /// Precomputes what every test over `[0, horizon]` needs.
@@ -184,10 +198,13 @@ impl Prepared<'_> {
     /// `[t0, t1]`: cached for the first depths.
     #[inline]
     pub fn enclose_slice(&self, node: usize, t0: Real, t1: Real) -> Affine {
-        match &self.slices {
-            Some(cached) if node < CACHED_SLICES => cached[node],
-            _ => self.enclose(t0, t1),
-        }
+        self.cached_slice(node).copied().unwrap_or_else(|| self.enclose(t0, t1))
+    }
+
+    /// The cached enclosure of dyadic slice `node`, if it is cached.
+    #[inline]
+    pub(crate) fn cached_slice(&self, node: usize) -> Option<&Affine> {
+        self.slices.as_ref().and_then(|cached| cached.get(node))
     }
 
     /// Box of every position over `[0, horizon]`: the secondary's space-time bound.
