@@ -96,9 +96,10 @@
 #define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 2560
 
 /**
- * Bytes per paving box of capacity (a free box and a queue slot).
+ * Bytes per paving box of capacity (a free box and a queue slot: a box, the secondaries
+ * still to test it against, its priority).
  */
-#define INTERVADE_WORKSPACE_BYTES_PER_BOX 96
+#define INTERVADE_WORKSPACE_BYTES_PER_BOX 112
 
 /**
  * What an entry point returns. `0` is success; anything else is an error, with the field

@@ -27,7 +27,7 @@ use core::ffi::c_void;
 use core::marker::PhantomData;
 use core::mem::{align_of, size_of};
 use core::sync::atomic::{AtomicUsize, Ordering};
-use intervade_core::decide::{Buffers, SecondaryResult};
+use intervade_core::decide::{Buffers, Pending, SecondaryResult};
 use intervade_core::secondary::Prepared;
 use intervade_core::{Command, CommandBox, Secondary};
 
@@ -37,8 +37,9 @@ pub const INTERVADE_WORKSPACE_ALIGN: usize = 16;
 pub const INTERVADE_WORKSPACE_HEADER_BYTES: usize = 128;
 /// Bytes per secondary of capacity.
 pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 2560;
-/// Bytes per paving box of capacity (a free box and a queue slot).
-pub const INTERVADE_WORKSPACE_BYTES_PER_BOX: usize = 96;
+/// Bytes per paving box of capacity (a free box and a queue slot: a box, the secondaries
+/// still to test it against, its priority).
+pub const INTERVADE_WORKSPACE_BYTES_PER_BOX: usize = 112;
 
 /// Opaque handle to an initialised workspace (it is the caller's memory).
 /// One call at a time per workspace, enforced: a call on a workspace in use by another call
@@ -121,6 +122,7 @@ const PREPARED: usize = size_of::<Option<Prepared<'static>>>();
 const RESULT: usize = size_of::<SecondaryResult>();
 const KEPT: usize = size_of::<Kept>();
 const BOX: usize = size_of::<CommandBox>();
+const SLOT: usize = size_of::<Pending>();
 const PAD: usize = INTERVADE_WORKSPACE_ALIGN - 1;
 
 // The documented constants bound the real layout: every region starts aligned, so the
@@ -133,13 +135,14 @@ const PAD: usize = INTERVADE_WORKSPACE_ALIGN - 1;
 const _: () = {
     assert!(align_up(size_of::<Header>()) + PAD <= INTERVADE_WORKSPACE_HEADER_BYTES);
     assert!(SECONDARY + PREPARED + RESULT + KEPT + 4 * PAD <= INTERVADE_WORKSPACE_BYTES_PER_SECONDARY);
-    assert!(2 * BOX <= INTERVADE_WORKSPACE_BYTES_PER_BOX);
+    assert!(BOX + SLOT <= INTERVADE_WORKSPACE_BYTES_PER_BOX);
     assert!(align_of::<Header>() <= INTERVADE_WORKSPACE_ALIGN);
     assert!(align_of::<Secondary<'static>>() <= INTERVADE_WORKSPACE_ALIGN);
     assert!(align_of::<Option<Prepared<'static>>>() <= INTERVADE_WORKSPACE_ALIGN);
     assert!(align_of::<SecondaryResult>() <= INTERVADE_WORKSPACE_ALIGN);
     assert!(align_of::<Kept>() <= INTERVADE_WORKSPACE_ALIGN);
     assert!(align_of::<CommandBox>() <= INTERVADE_WORKSPACE_ALIGN);
+    assert!(align_of::<Pending>() <= INTERVADE_WORKSPACE_ALIGN);
 };
 
 /// The documented size, or `None` on overflow.
@@ -175,7 +178,7 @@ fn layout(max_secondaries: usize, max_boxes: usize) -> Layout {
     let kept = align_up(results + max_secondaries * RESULT);
     let free = align_up(kept + max_secondaries * KEPT);
     let stack = align_up(free + max_boxes * BOX);
-    Layout { secondaries, prepared, results, kept, free, stack, end: stack + max_boxes * BOX }
+    Layout { secondaries, prepared, results, kept, free, stack, end: stack + max_boxes * SLOT }
 }
 
 /// Bytes of workspace for up to `max_secondaries` secondaries and `max_boxes` paving boxes:
@@ -266,7 +269,7 @@ pub extern "C" fn intervade_workspace_init(
             }
             for i in 0..max_boxes {
                 base.add(l.free).cast::<CommandBox>().add(i).write(empty);
-                base.add(l.stack).cast::<CommandBox>().add(i).write(empty);
+                base.add(l.stack).cast::<Pending>().add(i).write(Pending::EMPTY);
             }
         }
         h.size.store(size, Ordering::Relaxed);
@@ -391,13 +394,13 @@ impl<'w> Workspace<'w> {
                 self.base.add(l.prepared).cast::<Option<Prepared<'s>>>(),
                 self.base.add(l.results).cast::<SecondaryResult>(),
                 self.base.add(l.free).cast::<CommandBox>(),
-                self.base.add(l.stack).cast::<CommandBox>(),
+                self.base.add(l.stack).cast::<Pending>(),
             )
         };
         // First every write, while no reference into the regions exists: the slots [0, n)
         // are (re)written with `write`, so their old contents (stale secondaries whose
         // borrowed waypoints may have died, or whatever the caller scribbled over them) are
-        // never read. The boxes are plain doubles, valid for any bytes.
+        // never read. The boxes and queue slots are plain numbers, valid for any bytes.
         for (j, d) in descriptions.iter().enumerate() {
             let s = d.as_core(j)?;
             // SAFETY: j < n <= max_secondaries slots, aligned, inside the memory (above).

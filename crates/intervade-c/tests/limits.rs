@@ -62,7 +62,7 @@ fn agent() -> intervade_agent {
 
 #[test]
 fn workspace_capacities_and_sizes_are_bounded() {
-    assert_eq!(intervade_workspace_size(65_536, 1 << 20), 128 + 65_536 * 2560 + (1 << 20) * 96);
+    assert_eq!(intervade_workspace_size(65_536, 1 << 20), 128 + 65_536 * 2560 + (1 << 20) * 112);
     assert_eq!(intervade_workspace_size(65_537, 0), 0, "beyond INTERVADE_MAX_SECONDARIES");
     assert_eq!(intervade_workspace_size(0, (1 << 20) + 1), 0, "beyond INTERVADE_MAX_BOXES");
     assert_eq!(intervade_workspace_size(usize::MAX, usize::MAX), 0);

@@ -15,10 +15,10 @@
 //!   `crates/intervade/tests/pieces.rs`);
 //! - seed:   `F + n·(1 + 4N)`  (test of `U`, then up to 4 tests per iteration: `[R]`,
 //!   `[L]`, `[LL]`, `[RR]`);
-//! - paving: `F + n + B·n + 4n` (test of `U` per secondary, then each of at most `B` boxes
-//!   against every secondary not proved free on `U`, then with `refine` the preferred,
-//!   current and braking commands and braking toward the preferred heading on their own;
-//!   `4n` only with `refine`).
+//! - paving: `F + B·n + 4n` (test of `U` per secondary, the paving's first box, then each of
+//!   at most `B − 1` more boxes against the secondaries its parent's test did not prove
+//!   free, then with `refine` the preferred, current and braking commands and braking
+//!   toward the preferred heading on their own; `4n` only with `refine`).
 //!
 //! Candidate scoring (not inclusion tests) is bounded too: at most `C = 3 + 6Pn + g^k`
 //! candidates for seed and bisect (`g = grid`, `k` = dimensions of `U` that are not points;
@@ -70,7 +70,7 @@ fn bound(a: &Agent, config: &Config, n: usize, fast_path: bool) -> usize {
             f + n * ((1 + 2 * MAX_SPLITS) * bisection + MAX_SPLITS) + n * refined
         }
         Method::Seed { steps } => f + n * (1 + 4 * dims.iter().map(|&d| steps[d]).sum::<usize>()),
-        Method::Paving { max_boxes, .. } => f + n + max_boxes * n + if config.refine { 4 * n } else { 0 },
+        Method::Paving { max_boxes, .. } => f + max_boxes * n + if config.refine { 4 * n } else { 0 },
     }
 }
 

@@ -154,8 +154,17 @@ fn within(x: f64, r: &Value) -> bool {
     lo <= x && x <= hi
 }
 
-/// Asserts that the chosen command of a `free --json` output lies in U and outside every
-/// collision box J, except (with `refine`) a J of a secondary it is checked free of alone.
+fn inside(b: &Value, outer: &Value) -> bool {
+    ["speed", "yaw", "pitch"].iter().all(|d| {
+        let (lo, hi) = (b[d][0].as_f64().unwrap_or(f64::NAN), b[d][1].as_f64().unwrap_or(f64::NAN));
+        within(lo, &outer[d]) && within(hi, &outer[d])
+    })
+}
+
+/// Asserts that the pieces of each secondary lie in its collision box J and in U, and that
+/// the chosen command of a `free --json` output lies in U and outside every piece (the free
+/// set is U minus them), except (with `refine`) a piece of a secondary it is checked free
+/// of alone.
 fn assert_chosen_outside_the_boxes(out: &Value, refine: bool) {
     let c = &out["command"];
     let (speed, yaw, pitch) =
@@ -163,15 +172,14 @@ fn assert_chosen_outside_the_boxes(out: &Value, refine: bool) {
     let u = &out["admissible"];
     assert!(within(speed, &u["speed"]) && within(yaw, &u["yaw"]) && within(pitch, &u["pitch"]), "{c} not in U {u}");
     for s in out["secondaries"].as_array().into_iter().flatten() {
-        let j = &s["collision_box"];
-        if !j.is_null() {
-            let inside = within(speed, &j["speed"]) && within(yaw, &j["yaw"]) && within(pitch, &j["pitch"]);
+        let (j, pieces) = (&s["collision_box"], s["pieces"].as_array().cloned().unwrap_or_default());
+        assert_eq!(j.is_null(), pieces.is_empty(), "{s}");
+        assert!(pieces.len() <= 4, "{s}");
+        for p in &pieces {
+            assert!(inside(p, j) && inside(p, u), "piece {p} of {} not inside J {j} and U {u}", s["name"]);
+            let hit = within(speed, &p["speed"]) && within(yaw, &p["yaw"]) && within(pitch, &p["pitch"]);
             let refined = refine && s["check"] == "1";
-            assert!(
-                !inside || refined,
-                "chosen command {c} lies in the collision box of {} (refine {refine})",
-                s["name"]
-            );
+            assert!(!hit || refined, "chosen command {c} lies in a piece of {} (refine {refine})", s["name"]);
         }
     }
 }
@@ -231,6 +239,37 @@ fn free_with_paving_and_seed() {
         let representation = if method["kind"] == "paving" { "paving" } else { "admissible_minus_collision_boxes" };
         assert_eq!(out["free_set"]["representation"], representation);
     }
+}
+
+/// A primary that can turn about, a rock behind it: the rock's collision set is two regions,
+/// one at each end of U's yaw, whose hull J is all of U's yaw. `free` reports it in 2 to 4
+/// pieces inside J (JSON and text), leaves straight ahead (inside J, in no piece) free, and
+/// draws them.
+#[test]
+fn free_reports_the_pieces_of_a_split_collision_set() {
+    let file = broken("split_pieces", |p| {
+        p["primary"]["limits"]["yaw_rate_max_deg"] = serde_json::json!(1400.0);
+        p["secondaries"] = serde_json::json!([
+            { "name": "behind", "type": "static_sphere", "center": [-1.0, 0.0, 0.0], "radius": 0.3 }
+        ]);
+        p["config"]["method"] = serde_json::json!({ "kind": "bisect" });
+        p["config"]["refine"] = serde_json::json!(false);
+    });
+    let name = file.to_str().unwrap_or("");
+    let out = json(&ok(&["free", name, "--json"]));
+    let s = &out["secondaries"][0];
+    let pieces = s["pieces"].as_array().cloned().unwrap_or_default();
+    assert!((2..=4).contains(&pieces.len()), "{s}");
+    assert_eq!(s["collision_box"]["yaw"], out["admissible"]["yaw"], "J spans U's yaw: {s}");
+    assert_chosen_outside_the_boxes(&out, false);
+    let ahead = |p: &Value| within(0.0, &p["yaw"]);
+    assert!(within(0.0, &s["collision_box"]["yaw"]) && !pieces.iter().any(ahead), "{s}");
+    let text = ok(&["free", name]);
+    assert!(text.contains("pieces of 0 behind:"), "{text}");
+    assert_eq!(text.lines().filter(|l| l.starts_with("  [")).count(), pieces.len(), "{text}");
+    let png = scratch("split_pieces_figure").join("decision.png");
+    ok(&["free", name, "--figure", png.to_str().unwrap_or("")]);
+    assert!(std::fs::read(&png).unwrap_or_default().starts_with(b"\x89PNG\r\n\x1a\n"), "no PNG at {}", png.display());
 }
 
 /// The example with one change, written to a file of this test's directory.

@@ -4,7 +4,7 @@ use crate::convert::{name_of, parse_name};
 use crate::errors::{core, invalid};
 use crate::model::{PyAgent, PyCommand, PyCommandBox, PyInclusion, PySector};
 use crate::secondary::PySecondary;
-use intervade::decide::{Buffers, PavingCounts, SecondaryResult};
+use intervade::decide::{Buffers, PavingCounts, Pending, SecondaryResult};
 use intervade::inclusion::TimeBisection;
 use intervade::{Command, CommandBox, Config, Continuation, Fallback, Method, Secondary, Strategy};
 use pyo3::exceptions::PyTypeError;
@@ -476,7 +476,7 @@ pub fn decide(
     let boxes = config.paving_boxes();
     let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
     let (mut prepared, mut results) = (vec![None; n], vec![SecondaryResult::default(); n]);
-    let (mut free, mut stack) = (vec![empty; boxes], vec![empty; boxes]);
+    let (mut free, mut stack) = (vec![empty; boxes], vec![Pending::EMPTY; boxes]);
     let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
     let decision = match cost {
         None => py.detach(|| intervade::decide(&agent, &preferred, &around, &config.core, buffers)),

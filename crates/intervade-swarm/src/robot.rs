@@ -15,7 +15,7 @@ use crate::near::Near;
 use crate::near::{neighbourhood, Me};
 use crate::seen::{seen_message, seen_mover, Seen, Source};
 use crate::view::View;
-use intervade::decide::{Buffers, SecondaryResult};
+use intervade::decide::{Buffers, Pending, SecondaryResult};
 use intervade::secondary::SensedState;
 use intervade::{Agent, AgentState, Command, CommandBox, Limits};
 
@@ -231,7 +231,7 @@ impl Robot {
         let boxes = if c.method == MethodKind::Paving { c.interval.max_boxes } else { 0 };
         let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
         let (mut prepared, mut results) = (vec![None; n], vec![SecondaryResult::default(); n]);
-        let (mut free, mut stack) = (vec![empty; boxes], vec![empty; boxes]);
+        let (mut free, mut stack) = (vec![empty; boxes], vec![Pending::EMPTY; boxes]);
         let field = || format!("agents[{}].decision", self.id);
         let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
         let mut d = intervade::decide_with(agent, &preferred, &secondaries, &config, buffers, cost)

@@ -96,6 +96,7 @@ fn main() {
         ("bisect N=8 (default)", Method::bisect()),
         ("bisect N=10", Method::Bisect { steps: [10, 10, 10] }),
         ("paving eps=0.05, 256 boxes (default)", Method::paving()),
+        ("paving eps=0.02, 256 boxes", Method::Paving { eps: 0.02, max_boxes: 256 }),
         ("paving eps=0.1", Method::Paving { eps: 0.1, max_boxes: 4096 }),
         ("paving eps=0.05", Method::Paving { eps: 0.05, max_boxes: 4096 }),
         ("paving eps=0.02", Method::Paving { eps: 0.02, max_boxes: 4096 }),

@@ -2,7 +2,7 @@
 //! halves stops when halving makes no progress, every budget has an upper bound, and
 //! magnitudes far beyond any use are rejected by name or handled without overflow.
 
-use intervade::collision::{bisect_collision_box, pave, seed_collision_box};
+use intervade::collision::{bisect_collision_box, pave, seed_collision_box, Active, PavingTests, Pending};
 use intervade::{
     decide, Agent, AgentState, Command, CommandBox, Config, Inclusion, Interval, Limits, Method, Secondary, Vec3,
     Workspace,
@@ -23,6 +23,25 @@ fn point(x: f64) -> Interval {
 
 // ---------------------------------------------------------------- item 4: halving
 
+/// Every box undecided against its secondaries.
+struct Undecided;
+
+impl PavingTests for Undecided {
+    fn test(&mut self, _: &CommandBox, active: Active) -> (Inclusion, Active) {
+        (Inclusion::Undecided, active)
+    }
+    fn centre_collides(&mut self, _: &CommandBox, _: Active) -> bool {
+        false
+    }
+}
+
+/// U undecided against one secondary.
+fn undecided_root() -> (Inclusion, Active) {
+    let mut one = Active::NONE;
+    one.insert(0);
+    (Inclusion::Undecided, one)
+}
+
 /// A box whose only wide dimension is one ulp wide cannot be halved (its midpoint is an
 /// end): paving must keep it as an undecided leaf, not split it into copies of itself
 /// until the budget runs out.
@@ -30,8 +49,8 @@ fn point(x: f64) -> Interval {
 fn paving_does_not_split_a_box_that_cannot_be_halved() {
     let u = CommandBox { speed: ulps(1.0, 1), yaw: point(0.0), pitch: point(0.0) };
     let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
-    let (mut stack, mut free) = (vec![empty; 64], vec![empty; 64]);
-    let counts = pave(&u, 1e-300, 1 << 20, &mut stack, &mut free, |_| Inclusion::Undecided);
+    let (mut queue, mut free) = (vec![Pending::EMPTY; 64], vec![empty; 64]);
+    let counts = pave(&u, 1e-300, 1 << 20, undecided_root(), &mut queue, &mut free, &mut Undecided);
     assert_eq!(counts.tested, 1, "{counts:?}");
     assert_eq!(counts.undecided, 1, "{counts:?}");
 }
@@ -42,8 +61,8 @@ fn paving_does_not_split_a_box_that_cannot_be_halved() {
 fn paving_with_eps_below_the_resolution_terminates_at_the_resolution() {
     let u = CommandBox { speed: ulps(1.0, 4), yaw: ulps(0.5, 4), pitch: ulps(-0.25, 4) };
     let empty = CommandBox::point(Command::new(0.0, 0.0, 0.0));
-    let (mut stack, mut free) = (vec![empty; 4096], vec![empty; 4096]);
-    let counts = pave(&u, f64::MIN_POSITIVE, 1 << 20, &mut stack, &mut free, |_| Inclusion::Undecided);
+    let (mut queue, mut free) = (vec![Pending::EMPTY; 4096], vec![empty; 4096]);
+    let counts = pave(&u, f64::MIN_POSITIVE, 1 << 20, undecided_root(), &mut queue, &mut free, &mut Undecided);
     // At most 4 ulps a dimension: at most 2 halvings each, so a few hundred boxes in all.
     assert!(counts.tested < 1000, "{counts:?}");
     assert!(counts.undecided > 0 && counts.free == 0, "{counts:?}");

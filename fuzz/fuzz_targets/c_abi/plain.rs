@@ -65,25 +65,18 @@ pub fn run(inp: &mut Input, errors: &mut Errors) {
         d
     });
 
-    // What the decision left in the workspace.
-    let index = usize::from(inp.byte()) % (len + 2);
-    let mut r = Raw::of::<intervade_secondary_result>(fill);
-    let e = errors.ptr();
-    let st = errors.check("intervade_workspace_result", intervade_workspace_result(ws, index, r.mut_ptr(), e));
-    match &decision {
-        Some(d) if index < len => {
-            assert_eq!(st, INTERVADE_STATUS_OK, "intervade_workspace_result {index} of {len}");
-            let test: i32 = r.read(offset_of!(intervade_secondary_result, test));
-            let has_box: u8 = r.read(offset_of!(intervade_secondary_result, has_collision_box));
-            assert!((0..=2).contains(&test) && has_box <= 1, "intervade_workspace_result: test {test}, box {has_box}");
-            if has_box == 1 {
-                // SAFETY: written by the library.
-                let b = unsafe { (*r.ptr::<intervade_secondary_result>()).collision_box };
-                assert!(inside(&b, &d.admissible), "collision box {b:?} outside U {:?}", d.admissible);
-            }
+    // What the decision left in the workspace: every secondary's result (pieces included),
+    // then one index, in range or not.
+    if let Some(d) = &decision {
+        for j in 0..len {
+            let r = workspace_result(errors, ws, j, fill)
+                .unwrap_or_else(|| panic!("intervade_workspace_result {j} of {len}"));
+            check_result(&r, j, d, &config);
         }
-        _ => assert_eq!(st, INTERVADE_STATUS_OUT_OF_RANGE, "intervade_workspace_result {index} of {len}"),
     }
+    let index = usize::from(inp.byte()) % (len + 2);
+    let r = workspace_result(errors, ws, index, fill);
+    assert_eq!(r.is_some(), decision.is_some() && index < len, "intervade_workspace_result {index} of {len}");
     let free_boxes = decision.map_or(0, |d| d.free_boxes);
     let index = usize::from(inp.byte()) % (free_boxes + 2);
     let mut b = Raw::of::<intervade_command_box>(fill);
@@ -384,6 +377,51 @@ fn admissible(errors: &mut Errors, agent: &Raw, dt: f64, twist: Twist, expected:
         if let Some(e) = expected {
             assert_eq!(&u, e, "intervade_admissible and the decision's U");
         }
+    }
+}
+
+/// `intervade_workspace_result(ws, index)`: the result if the call succeeded, else `None`
+/// (`INTERVADE_STATUS_OUT_OF_RANGE`, the only other outcome on a valid workspace).
+fn workspace_result(errors: &mut Errors, ws: *mut intervade_workspace, index: usize, fill: u8) -> Option<Raw> {
+    let mut r = Raw::of::<intervade_secondary_result>(fill);
+    let e = errors.ptr();
+    let st = errors.check("intervade_workspace_result", intervade_workspace_result(ws, index, r.mut_ptr(), e));
+    if st != INTERVADE_STATUS_OK {
+        assert_eq!(st, INTERVADE_STATUS_OUT_OF_RANGE, "intervade_workspace_result {index}");
+        return None;
+    }
+    let test: i32 = r.read(offset_of!(intervade_secondary_result, test));
+    let has_box: u8 = r.read(offset_of!(intervade_secondary_result, has_collision_box));
+    assert!((0..=2).contains(&test) && has_box <= 1, "intervade_workspace_result: test {test}, box {has_box}");
+    Some(r)
+}
+
+/// Secondary `j`'s result of decision `d` holds together: at most `INTERVADE_MAX_PIECES`
+/// pieces, set exactly when its collision box is, each inside that box and `U`; a command
+/// proved free (not by the fast path, which reports all of `U` as the box) lies in none of
+/// them, unless bisect's refinement (`config.refine`) tested it alone.
+fn check_result(r: &Raw, j: usize, d: &intervade_decision, config: &Raw) {
+    // SAFETY: written by the library (`has_collision_box` checked to be 0 or 1 above).
+    let r = unsafe { *r.ptr::<intervade_secondary_result>() };
+    let n = r.piece_count;
+    assert!(n <= INTERVADE_MAX_PIECES, "secondary {j}: {n} pieces");
+    assert_eq!(r.has_collision_box, n > 0, "secondary {j}: a collision box iff pieces ({n})");
+    let u = &d.admissible;
+    if r.has_collision_box {
+        assert!(inside(&r.collision_box, u), "secondary {j}: collision box {:?} outside U {u:?}", r.collision_box);
+    }
+    let method: u32 = config.read(offset_of!(intervade_config, method));
+    let refine: u32 = config.read(offset_of!(intervade_config, refine));
+    let refined = refine == 1 && method == intervade_method::INTERVADE_METHOD_BISECT as u32;
+    let c = &d.command;
+    for p in &r.pieces[..n] {
+        assert!(inside(p, &r.collision_box), "secondary {j}: piece {p:?} outside its box {:?}", r.collision_box);
+        let holds =
+            [(c.speed, p.speed), (c.yaw, p.yaw), (c.pitch, p.pitch)].iter().all(|(x, i)| i.lo <= *x && *x <= i.hi);
+        assert!(
+            !(d.proved_free && !d.preferred_free && !refined && holds),
+            "secondary {j}: proved-free command {c:?} in the piece {p:?}"
+        );
     }
 }
 

@@ -23,6 +23,7 @@ pub fn decision_figure(title: &str, p: &Problem, s: &Solved) -> DecisionFigure {
                 reach: s.reach_bounds[i],
                 radius: sec.radius,
                 collision_box: s.results[i].collision_box,
+                pieces: s.results[i].pieces.as_slice().to_vec(),
             }
         })
         .collect();

@@ -56,8 +56,12 @@ pub struct SecondaryOut {
     /// The inclusion test of the whole of U: `"1"`, `"[0,1]"` or `"0"`.
     pub test: &'static str,
     /// Seed, bisect: the collision box J (commands outside it are free of this secondary);
-    /// null when all of U is. Paving: always null.
+    /// null when all of U is. Paving: always null. The hull of `pieces`.
     pub collision_box: Option<BoxOut>,
+    /// Seed, bisect: up to `MAX_PIECES` boxes inside J holding every command of U not proved
+    /// free of this secondary (bisect splits a large J; seed: J alone); empty when all of U
+    /// is free of it, and for paving.
+    pub pieces: Vec<BoxOut>,
     /// Box of every position it may occupy over `[0, horizon]` (m).
     pub reach_bounds: SpaceBoxOut,
     /// The interval test of the chosen command alone against it.
@@ -67,8 +71,8 @@ pub struct SecondaryOut {
 /// The free set F.
 #[derive(Clone, Debug, Serialize)]
 pub struct FreeSetOut {
-    /// `"admissible_minus_collision_boxes"` (seed, bisect: F = U minus every J) or
-    /// `"paving"` (F contains the union of `boxes`).
+    /// `"admissible_minus_collision_boxes"` (seed, bisect: F = U minus every piece of every
+    /// J) or `"paving"` (F contains the union of `boxes`).
     pub representation: &'static str,
     /// Paving: the proved-free boxes.
     pub boxes: Vec<BoxOut>,
@@ -170,6 +174,7 @@ pub fn build_report(file: &str, p: &Problem, s: &Solved) -> FreeReport {
             radius: sec.radius,
             test: s.results[i].test.as_str(),
             collision_box: s.results[i].collision_box.map(BoxOut::from),
+            pieces: s.results[i].pieces.as_slice().iter().copied().map(BoxOut::from).collect(),
             reach_bounds: s.reach_bounds[i].into(),
             check: s.check[i].as_str(),
         })

@@ -3,7 +3,7 @@
 use crate::cli_error::{CliError, CliResult};
 use crate::problem::Problem;
 use intervade::decide::primary_motion;
-use intervade::decide::{Buffers, SecondaryResult};
+use intervade::decide::{Buffers, Pending, SecondaryResult};
 use intervade::inclusion::{test_motion_secondary, TimeBisection, MAX_SLICES};
 use intervade::model::contact_distance;
 use intervade::{decide_with, Command, CommandBox, Decision, IBox3, Inclusion, Method, Secondary};
@@ -74,7 +74,7 @@ fn run_core(p: &Problem, secondaries: &[Secondary<'_>], cost: Option<&dyn Fn(&Co
     let mut prepared = vec![None; n];
     let mut results = vec![SecondaryResult::default(); n];
     let mut free = vec![empty; boxes];
-    let mut stack = vec![empty; boxes];
+    let mut stack = vec![Pending::EMPTY; boxes];
     let buffers = Buffers { prepared: &mut prepared, results: &mut results, free: &mut free, stack: &mut stack };
     let decision = decide_with(&p.agent, &p.preferred, secondaries, &p.config, buffers, cost)
         .map_err(|e| CliError::field(e.field, format!("rejected by the core: {}", e.reason)))?;

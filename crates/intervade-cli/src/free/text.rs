@@ -25,7 +25,7 @@ pub fn render(r: &FreeReport) -> String {
     let _ = writeln!(out, "problem: {}   method: {}   tests: {}", r.problem, r.method, r.tests);
     let _ = writeln!(out, "admissible U (speed m/s × yaw deg × pitch deg): {}", box_text(&r.admissible));
     let _ = writeln!(out, "preferred: {}", command_text(&r.preferred));
-    let mut t = TextTable::new(["#", "name", "type", "radius", "test of U", "collision box J", "check"]);
+    let mut t = TextTable::new(["#", "name", "type", "radius", "test of U", "collision box J", "pieces", "check"]);
     for s in &r.secondaries {
         let j = s.collision_box.as_ref().map(box_text).unwrap_or_else(|| "-".to_string());
         t.push([
@@ -35,11 +35,13 @@ pub fn render(r: &FreeReport) -> String {
             format!("{}", s.radius),
             s.test.into(),
             j,
+            s.pieces.len().to_string(),
             s.check.into(),
         ]);
     }
     out.push('\n');
     out.push_str(&t.render());
+    out.push_str(&split_pieces(r));
     out.push('\n');
     match r.free_set.paving {
         Some(p) => {
@@ -52,11 +54,12 @@ pub fn render(r: &FreeReport) -> String {
         None if r.free_set.refined => {
             let _ = writeln!(
                 out,
-                "free set: U minus the collision boxes above, plus the commands in them proved free alone (refine)"
+                "free set: U minus the pieces of the collision boxes above, plus the commands in them proved free alone \
+                 (refine)"
             );
         }
         None => {
-            let _ = writeln!(out, "free set: U minus the collision boxes above");
+            let _ = writeln!(out, "free set: U minus the pieces of the collision boxes above");
         }
     }
     let fallback = match r.fallback {
@@ -75,6 +78,22 @@ pub fn render(r: &FreeReport) -> String {
         fallback,
         if r.check_all_free { "1 for every secondary" } else { "not 1 for every secondary" }
     );
+    out
+}
+
+/// The pieces of each J split in more than one (a J in one piece is its own piece), one
+/// per line: a J is their hull, so it alone overstates the collision set.
+fn split_pieces(r: &FreeReport) -> String {
+    let mut out = String::new();
+    for s in r.secondaries.iter().filter(|s| s.pieces.len() > 1) {
+        let _ = writeln!(out, "pieces of {} {}:", s.index, s.name);
+        for p in &s.pieces {
+            let _ = writeln!(out, "  {}", box_text(p));
+        }
+    }
+    if !out.is_empty() {
+        out.insert(0, '\n');
+    }
     out
 }
 

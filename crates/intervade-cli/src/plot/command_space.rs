@@ -57,7 +57,7 @@ pub fn draw<DB: DrawingBackend>(
 
     let (u_color, u_label) = match (fig.paving, fig.sound) {
         (true, _) => (UNKNOWN, "U: not proved free"),
-        (false, true) => (FREE, "U minus J's: proved free"),
+        (false, true) => (FREE, "U minus the pieces: proved free"),
         (false, false) => (FREE, "U minus J's: claimed free (seed, unproved)"),
     };
     chart
@@ -70,20 +70,29 @@ pub fn draw<DB: DrawingBackend>(
             .label("paving: proved-free boxes")
             .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], FREE.mix(0.9).filled()));
     }
-    let boxes: Vec<_> = fig.secondaries.iter().filter_map(|s| s.collision_box.map(|j| (s.name.as_str(), j))).collect();
-    if !boxes.is_empty() {
+    let pieces: Vec<_> = fig.secondaries.iter().flat_map(|s| s.pieces.iter()).collect();
+    if !pieces.is_empty() {
         chart
-            .draw_series(boxes.iter().map(|(_, j)| Rectangle::new(corners(j), COLLISION.mix(0.45).filled())))?
-            .label("collision boxes J")
+            .draw_series(pieces.iter().map(|p| Rectangle::new(corners(p), COLLISION.mix(0.45).filled())))?
+            .label("collision boxes J (their pieces)")
             .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], COLLISION.mix(0.45).filled()));
-        chart.draw_series(boxes.iter().map(|(_, j)| Rectangle::new(corners(j), COLLISION.stroke_width(1))))?;
-        // Names just above each box's lower-left corner, staggered so that equal corners stay readable.
-        chart.draw_series(boxes.iter().enumerate().map(|(i, (name, j))| {
-            let [lo, _] = corners(j);
-            let offset = (4 + 60 * i as i32, -18);
-            EmptyElement::at(lo) + Text::new(name.to_string(), offset, (FAMILY, 13).into_font().color(&BLACK))
-        }))?;
+        chart.draw_series(pieces.iter().map(|p| Rectangle::new(corners(p), COLLISION.stroke_width(1))))?;
     }
+    // A J split in pieces: its hull outlined, the commands between its pieces free.
+    let split: Vec<_> = fig.secondaries.iter().filter(|s| s.pieces.len() > 1).filter_map(|s| s.collision_box).collect();
+    if !split.is_empty() {
+        chart
+            .draw_series(split.iter().map(|j| Rectangle::new(corners(j), COLLISION.stroke_width(3))))?
+            .label("J split in pieces: its hull")
+            .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], COLLISION.stroke_width(3)));
+    }
+    let boxes: Vec<_> = fig.secondaries.iter().filter_map(|s| s.collision_box.map(|j| (s.name.as_str(), j))).collect();
+    // Names just above each J's lower-left corner, staggered so that equal corners stay readable.
+    chart.draw_series(boxes.iter().enumerate().map(|(i, (name, j))| {
+        let [lo, _] = corners(j);
+        let offset = (4 + 60 * i as i32, -18);
+        EmptyElement::at(lo) + Text::new(name.to_string(), offset, (FAMILY, 13).into_font().color(&BLACK))
+    }))?;
     chart.draw_series(core::iter::once(Rectangle::new(corners(u), BLACK.stroke_width(1))))?;
     chart
         .draw_series(core::iter::once(Circle::new(point(u, &fig.preferred), 7, PREFERRED.stroke_width(2))))?

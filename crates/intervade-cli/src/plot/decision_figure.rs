@@ -1,5 +1,5 @@
 //! The figure of one decision, like the report's Fig. 1: the command space (collision
-//! boxes red, free boxes green, chosen command marked) beside the sectors in space (top
+//! boxes' pieces red, a J split in pieces outlined, free boxes green, chosen command marked) beside the sectors in space (top
 //! view: the primary's sector of end positions, the secondaries' positions and reachable
 //! boxes).
 
@@ -21,8 +21,10 @@ pub struct SecondaryShape {
     pub reach: IBox3,
     /// Radius (m).
     pub radius: f64,
-    /// Collision box J in the command space (seed, bisect), if any.
+    /// Collision box J in the command space (seed, bisect), if any: the hull of `pieces`.
     pub collision_box: Option<CommandBox>,
+    /// The boxes inside J that hold its collision set (bisect: up to 4; seed: J alone).
+    pub pieces: Vec<CommandBox>,
 }
 
 /// What the decision figure draws.

@@ -4,7 +4,7 @@ use super::candidates::{braking, for_each_box_candidate, for_each_paving_candida
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
 use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
-use crate::collision::{bisect_pieces, pave, seed_collision_box, Pieces};
+use crate::collision::{bisect_pieces, pave, seed_collision_box, Active, Pieces};
 use crate::error::{finite, yaw, Error};
 use crate::interval::{IBox3, Inclusion};
 use crate::model::{Agent, Command, CommandBox};
@@ -151,11 +151,18 @@ pub fn decide_with<'s>(
             }
         }
         Method::Paving { eps, max_boxes } => {
+            // U's test against each secondary, reported per secondary, is the paving's first.
+            let mut root = (Inclusion::Free, Active::NONE);
             for (j, r) in results.iter_mut().enumerate() {
-                *r = SecondaryResult { test: problem.test_one(&u, j), ..SecondaryResult::default() };
+                let test = problem.test_one(&u, j);
+                *r = SecondaryResult { test, ..SecondaryResult::default() };
+                root.0 = root.0.and(test);
+                if !test.is_free() {
+                    root.1.insert(j);
+                }
             }
             let active = |j: usize| !results[j].test.is_free();
-            let counts = pave(&u, eps, max_boxes, buffers.stack, buffers.free, |b| problem.test_all(b, active));
+            let counts = pave(&u, eps, max_boxes, root, buffers.stack, buffers.free, &mut problem);
             decision.free_boxes = counts.free;
             decision.paving = Some(counts);
             let free = &buffers.free[..counts.free];

@@ -5,11 +5,12 @@ mod config;
 #[allow(clippy::module_inception)]
 mod decide;
 mod decision;
+mod paving_tests;
 mod problem;
 mod strategy_cost;
 mod workspace;
 
-pub use crate::collision::PavingCounts;
+pub use crate::collision::{PavingCounts, Pending};
 pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_BOXES, MAX_STEPS_PER_DIM};
 pub use decide::{decide, decide_with};
 pub use decision::{Decision, SecondaryResult};

@@ -28,10 +28,10 @@ fn braking_path(p: Vec3, l: &Limits, b: &CommandBox, direction: IBox3, hold: Rea
 
 /// The primary against its prepared secondaries, counting the tests it runs.
 pub(crate) struct Problem<'a, 's> {
-    position: Vec3,
+    pub(crate) position: Vec3,
     radius: Real,
     margin: Real,
-    horizon: Real,
+    pub(crate) horizon: Real,
     time: TimeBisection,
     /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`).
     braking: Option<(Real, Limits)>,
@@ -56,11 +56,11 @@ impl<'a, 's> Problem<'a, 's> {
         }
     }
 
-    fn reach(&self, s: &Prepared) -> Real {
+    pub(crate) fn reach(&self, s: &Prepared) -> Real {
         crate::model::contact_distance(self.radius, s.radius, self.margin)
     }
 
-    fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
+    pub(crate) fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
         let direction = match self.direction {
             Some((yaw, pitch, d)) if yaw == b.yaw && pitch == b.pitch => d,
             _ => {
@@ -77,7 +77,7 @@ impl<'a, 's> Problem<'a, 's> {
     }
 
     /// The braking path of box `b` (heading `direction`), under `Continuation::Brake`.
-    fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
+    pub(crate) fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
         self.braking.map(|(hold, limits)| braking_path(self.position, &limits, b, direction, hold))
     }
 
@@ -87,7 +87,7 @@ impl<'a, 's> Problem<'a, 's> {
         self.test_motion(&motion, j)
     }
 
-    fn test_motion(&mut self, motion: &PrimaryMotion, j: usize) -> Inclusion {
+    pub(crate) fn test_motion(&mut self, motion: &PrimaryMotion, j: usize) -> Inclusion {
         let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
         self.tests += 1;
         test_motion_secondary(motion, s, self.reach(s), self.horizon, self.time)
@@ -109,21 +109,6 @@ impl<'a, 's> Problem<'a, 's> {
             }
         }
         true
-    }
-
-    /// The conjunction over the secondaries `j` with `active(j)`, stopping at the first `0`.
-    pub(crate) fn test_all(&mut self, b: &CommandBox, active: impl Fn(usize) -> bool) -> Inclusion {
-        let motion = self.motion(b);
-        let mut all = Inclusion::Free;
-        for j in 0..self.secondaries.len() {
-            if active(j) {
-                all = all.and(self.test_motion(&motion, j));
-                if all == Inclusion::Colliding {
-                    break;
-                }
-            }
-        }
-        all
     }
 
     /// Whether box `b` is proved free of every secondary `j` with `active(j)`, stopping at the

@@ -1,6 +1,7 @@
 //! Caller-owned memory of a decision: nothing is allocated inside the core.
 
 use super::SecondaryResult;
+use crate::collision::Pending;
 use crate::model::CommandBox;
 use crate::secondary::Prepared;
 
@@ -13,8 +14,8 @@ pub struct Buffers<'w, 's> {
     pub results: &'w mut [SecondaryResult],
     /// Paving output: proved-free boxes.
     pub free: &'w mut [CommandBox],
-    /// Paving working stack.
-    pub stack: &'w mut [CommandBox],
+    /// Paving working memory: its queue of undecided boxes.
+    pub stack: &'w mut [Pending],
 }
 
 /// Fixed-capacity buffers for up to `N` secondaries and `B` paving boxes (no heap).
@@ -22,14 +23,19 @@ pub struct Workspace<'s, const N: usize, const B: usize> {
     prepared: [Option<Prepared<'s>>; N],
     results: [SecondaryResult; N],
     free: [CommandBox; B],
-    stack: [CommandBox; B],
+    stack: [Pending; B],
 }
 
 impl<'s, const N: usize, const B: usize> Workspace<'s, N, B> {
     /// Empty buffers.
     pub fn new() -> Self {
         let empty = CommandBox::point(crate::model::Command::new(0.0, 0.0, 0.0));
-        Self { prepared: [None; N], results: [SecondaryResult::default(); N], free: [empty; B], stack: [empty; B] }
+        Self {
+            prepared: [None; N],
+            results: [SecondaryResult::default(); N],
+            free: [empty; B],
+            stack: [Pending::EMPTY; B],
+        }
     }
 
     /// The buffers as slices, for [`super::decide()`].
