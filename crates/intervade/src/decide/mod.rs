@@ -7,11 +7,12 @@ mod config;
 mod decide;
 mod decision;
 mod fast_path;
+mod paving_tests;
 mod problem;
 mod strategy_cost;
 mod workspace;
 
-pub use crate::collision::PavingCounts;
+pub use crate::collision::{PavingCounts, Pending};
 pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_BOXES, MAX_STEPS_PER_DIM};
 pub use decide::{decide, decide_with};
 pub use decision::{Decision, SecondaryResult};

@@ -30,10 +30,10 @@ fn braking_path(p: Vec3, l: &Limits, b: &CommandBox, direction: IBox3, hold: Rea
 
 /// The primary against its prepared secondaries, counting the tests it runs.
 pub(crate) struct Problem<'a, 's> {
-    position: Vec3,
+    pub(crate) position: Vec3,
     radius: Real,
     margin: Real,
-    horizon: Real,
+    pub(crate) horizon: Real,
     time: TimeBisection,
     /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`).
     braking: Option<(Real, Limits)>,
@@ -72,11 +72,11 @@ impl<'a, 's> Problem<'a, 's> {
         }
     }
 
-    fn reach(&self, s: &Prepared) -> Real {
+    pub(crate) fn reach(&self, s: &Prepared) -> Real {
         crate::model::contact_distance(self.radius, s.radius, self.margin)
     }
 
-    fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
+    pub(crate) fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
         let direction = match self.direction {
             Some((yaw, pitch, d)) if yaw == b.yaw && pitch == b.pitch => d,
             _ => {
@@ -93,7 +93,7 @@ impl<'a, 's> Problem<'a, 's> {
     }
 
     /// The braking path of box `b` (heading `direction`), under `Continuation::Brake`.
-    fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
+    pub(crate) fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
         self.braking.map(|(hold, limits)| braking_path(self.position, &limits, b, direction, hold))
     }
 
@@ -113,27 +113,11 @@ impl<'a, 's> Problem<'a, 's> {
 
     /// The test of `motion` against secondary `j`: exact, or (`exact` false) exact only in
     /// whether it is `Free`.
-    fn test_motion(&mut self, motion: &PrimaryMotion, j: usize, exact: bool) -> Inclusion {
+    pub(crate) fn test_motion(&mut self, motion: &PrimaryMotion, j: usize, exact: bool) -> Inclusion {
         let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
         self.tests += 1;
         let test = if exact { test_motion_secondary } else { test_free_or_not };
         test(motion, s, self.reach(s), self.horizon, self.time)
-    }
-
-    /// The conjunction over the secondaries `j` with `active(j)`, stopping at the first `0`.
-    pub(crate) fn test_all(&mut self, b: &CommandBox, active: impl Fn(usize) -> bool) -> Inclusion {
-        let motion = self.motion(b);
-        let mut all = Inclusion::Free;
-        for j in 0..self.secondaries.len() {
-            if active(j) {
-                // The paving drops colliding boxes: their outcome must be exact.
-                all = all.and(self.test_motion(&motion, j, true));
-                if all == Inclusion::Colliding {
-                    break;
-                }
-            }
-        }
-        all
     }
 
     /// Whether box `b` is proved free of every secondary `j` with `active(j)`, stopping at the
