@@ -76,6 +76,12 @@ impl Grid {
         order
     }
 
+    /// The members' points by member, once renumbered ([`Grid::renumber`]): stored in cell
+    /// order, they are then in member order too.
+    pub fn renumbered_points(&self) -> &[Vec3] {
+        &self.points
+    }
+
     /// Side of the cells (m): at least the one asked for.
     pub fn cell(&self) -> f64 {
         self.cell

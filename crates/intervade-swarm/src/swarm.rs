@@ -300,7 +300,7 @@ fn broad_phase(
     let mut grid = Grid::build(&points, 0..points.len(), cell);
     let order = grid.renumber();
     let seen: Vec<Seen> = order.iter().map(|&i| by_source[i as usize]).collect();
-    let points: Vec<_> = seen.iter().map(|s| s.centre).collect();
+    let points = grid.renumbered_points();
     // The agents (the first entries by source), in cell order: (agent, its seen entry).
     let agents: Vec<(usize, usize)> = order
         .iter()

@@ -46,7 +46,7 @@ struct Row {
 
 impl Row {
     fn of(threads: usize, dt: f64, m: &Metrics, peak_mb: Option<f64>) -> Self {
-        let wall_ms_per_step = 1e3 * m.wall_time_s / m.steps.max(1) as f64;
+        let (wall_ms_per_step, wall_per_dt) = per_step(m.wall_time_s, m.steps, dt);
         Row {
             agents: m.agents,
             threads,
@@ -63,11 +63,17 @@ impl Row {
             us_per_agent_step_p99: m.us_per_agent_step_p99,
             wall_time_s: m.wall_time_s,
             wall_ms_per_step,
-            wall_per_dt: wall_ms_per_step / (1e3 * dt),
+            wall_per_dt,
             peak_mb,
             vs_reference: None,
         }
     }
+}
+
+/// The wall time of a step (ms) of a run of `steps` in `wall_s`, and over `dt`.
+fn per_step(wall_s: f64, steps: usize, dt: f64) -> (f64, f64) {
+    let ms = 1e3 * wall_s / steps.max(1) as f64;
+    (ms, ms / (1e3 * dt))
 }
 
 const COLUMNS: [&str; 17] = [
@@ -145,7 +151,7 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
             } else {
                 memory::reset_peak();
                 let r = pool.install(|| run_reference_orca(&scenario, scenario.max_steps)).map_err(scenario_error)?;
-                let wall_ms_per_step = 1e3 * r.wall_time_s / r.steps.max(1) as f64;
+                let (wall_ms_per_step, wall_per_dt) = per_step(r.wall_time_s, r.steps, scenario.config.dt);
                 let row = Row {
                     agents: r.agents,
                     threads: *threads,
@@ -162,7 +168,7 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
                     us_per_agent_step_p99: 0.0,
                     wall_time_s: r.wall_time_s,
                     wall_ms_per_step,
-                    wall_per_dt: wall_ms_per_step / (1e3 * scenario.config.dt),
+                    wall_per_dt,
                     peak_mb: memory::peak_mb(),
                     vs_reference: Some(1.0),
                 };

@@ -49,8 +49,9 @@ pub fn decide_with<'s>(
     let results = &mut buffers.results[..n];
     // Fast path: the preferred command itself is proved free. No free set is computed, so
     // each result says so: its box is all of U and its test is the preferred command's.
-    let fast = cost.is_none() && config.strategy == super::Strategy::GoalDirected;
-    let preferred_box = admissible.as_ref().ok().filter(|_| fast).map(|(u, target)| {
+    // Goal-directed without a user cost: the preferred command is what the choice wants most.
+    let goal_directed = cost.is_none() && config.strategy == super::Strategy::GoalDirected;
+    let preferred_box = admissible.as_ref().ok().filter(|_| goal_directed).map(|(u, target)| {
         for r in results.iter_mut() {
             (r.test, r.collision_box) = (Inclusion::Undecided, Some(*u));
             r.pieces.set_one(*u);
@@ -95,9 +96,8 @@ pub fn decide_with<'s>(
     match config.method {
         Method::Seed { steps } | Method::Bisect { steps } => {
             let seed = matches!(config.method, Method::Seed { .. });
-            // Goal-directed, the preferred command is what the choice wants most: only the
-            // boxes that hold it are split (`collision::pieces`).
-            let goal_directed = cost.is_none() && config.strategy == super::Strategy::GoalDirected;
+            // Goal-directed, only the boxes that hold the preferred command are split
+            // (`collision::pieces`).
             let focus = goal_directed.then_some(target);
             for (j, r) in results.iter_mut().enumerate() {
                 let mut first = None;
