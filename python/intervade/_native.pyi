@@ -1138,7 +1138,7 @@ class Message:
 
 class Against:
     """One secondary a decision was given, and how the proof modelled it: `model` is
-    "shared", "yielding", "undecided", "stale", "random", "constant_velocity", "waypoints"
+    "shared", "yielding", "undecided", "stale", "committed", "random", "constant_velocity", "waypoints"
     or "obstacle".
     """
 

@@ -6,7 +6,7 @@ use intervade_swarm::{Against, AgentDecision};
 use pyo3::prelude::*;
 
 /// One secondary a decision was given, and how the proof modelled it: `model` is
-/// "shared", "yielding", "undecided", "stale", "random", "constant_velocity", "waypoints"
+/// "shared", "yielding", "undecided", "stale", "committed", "random", "constant_velocity", "waypoints"
 /// or "obstacle".
 #[pyclass(name = "Against", module = "intervade", frozen, eq)]
 #[derive(Clone, Copy, PartialEq)]

@@ -18,6 +18,10 @@ pub enum Model {
     /// A cooperative neighbour whose last message is late: a random mover from its last
     /// known state, widened by the message's age.
     Stale,
+    /// A cooperative neighbour heard on its own clock (the asynchronous protocol,
+    /// `docs/decentralised.md`): on the command of its last message while that command holds,
+    /// random from there.
+    Committed,
     /// A non-cooperative mover, random within its declared limits.
     Random,
     /// A non-cooperative mover at a constant velocity (within a box).

@@ -28,6 +28,7 @@
 extern crate alloc;
 
 mod anticipation;
+mod asynchronous;
 mod config;
 mod config_check;
 mod cpu;
@@ -53,6 +54,7 @@ mod seen;
 mod swarm;
 mod view;
 
+pub use asynchronous::sender_state;
 pub use config::{IntervalParams, MethodKind, OrcaParams, PotentialParams, Preference, SwarmConfig, UndecidedModel};
 pub use config_check::{
     finite, length, non_negative, positive, speed, time, velocity, MAX_HORIZON_STEPS, MAX_LENGTH, MAX_SPEED, MAX_TIME,

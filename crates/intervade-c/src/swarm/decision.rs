@@ -28,6 +28,9 @@ pub enum intervade_model {
     INTERVADE_MODEL_WAYPOINTS = 6,
     /// A static obstacle.
     INTERVADE_MODEL_OBSTACLE = 7,
+    /// A cooperative neighbour heard on its own clock (the asynchronous protocol): on the
+    /// command of its last message while that command holds, random from there.
+    INTERVADE_MODEL_COMMITTED = 8,
 }
 
 /// One agent's decision (`AgentDecision`). Its secondaries are read with
@@ -70,6 +73,7 @@ pub(crate) fn model_code(m: Model) -> intervade_model {
         Model::ConstantVelocity => INTERVADE_MODEL_CONSTANT_VELOCITY,
         Model::Waypoints => INTERVADE_MODEL_WAYPOINTS,
         Model::Obstacle => INTERVADE_MODEL_OBSTACLE,
+        Model::Committed => INTERVADE_MODEL_COMMITTED,
     }
 }
 

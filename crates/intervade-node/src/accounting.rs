@@ -1,0 +1,107 @@
+//! The fleet's continuous-time accounting, from every node's true path and decisions
+//! (the simulator's own geometry, not the proof's): contacts, guarantee violations, arrivals.
+//!
+//! Two paths are straight between the union of their breakpoints, so the least distance of a
+//! pair over each such piece is exact (`moving_points_distance`). A pair is in contact on a
+//! piece when it is below the sum of radii; a contact episode is a run of such pieces. A piece
+//! in contact is a guarantee violation when a decision of either robot covers it: proved free,
+//! in force (the robot's last decision at or before the piece's start), and the piece starts
+//! within that decision's horizon.
+
+use crate::record::NodeLog;
+use crate::trajectory::segment_at;
+use intervade_sim::geometry::moving_points_distance;
+use serde::{Deserialize, Serialize};
+
+/// What a fleet run shows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FleetOutcome {
+    /// Robots.
+    pub robots: usize,
+    /// Contact episodes (pairs closer than the sum of radii).
+    pub collisions: usize,
+    /// Contact episodes during which a proved-free decision of either robot was in force.
+    pub violations: usize,
+    /// Least distance over the sum of radii (`> 1`: never touched).
+    pub min_separation: f64,
+    /// Robots home.
+    pub reached: usize,
+    /// When the last robot got home (s after the start), if all did.
+    pub makespan: Option<f64>,
+    /// Decisions, and those where nothing was proved free.
+    pub decisions: usize,
+    pub fallbacks: usize,
+    /// Messages sent per robot per second, and bytes per message (means).
+    pub messages_per_robot_second: f64,
+    pub bytes_per_message: f64,
+    /// Messages lost by the fault injector, over those received from the wire.
+    pub loss_seen: f64,
+}
+
+/// Accounts for `logs`, run from true time `start` to `end`; `horizon`: the proofs' look-ahead.
+pub fn account(logs: &[NodeLog], start: f64, end: f64, horizon: f64) -> FleetOutcome {
+    let mut out = FleetOutcome { robots: logs.len(), min_separation: f64::INFINITY, ..FleetOutcome::default() };
+    for (i, a) in logs.iter().enumerate() {
+        for b in &logs[i + 1..] {
+            let (episodes, violations, least) = account_pair(a, b, start, end, horizon);
+            out.collisions += episodes;
+            out.violations += violations;
+            out.min_separation = out.min_separation.min(least / (a.radius + b.radius));
+        }
+    }
+    out.reached = logs.iter().filter(|l| l.reached_at.is_some()).count();
+    out.makespan = if out.reached == logs.len() {
+        logs.iter().filter_map(|l| l.reached_at).map(|t| t - start).reduce(f64::max)
+    } else {
+        None
+    };
+    out.decisions = logs.iter().map(|l| l.decisions.len()).sum();
+    out.fallbacks = logs.iter().map(|l| l.decisions.iter().filter(|d| d.fallback).count()).sum();
+    let sent: u64 = logs.iter().map(|l| l.traffic.sent).sum();
+    let bytes: u64 = logs.iter().map(|l| l.traffic.sent_bytes).sum();
+    let (kept, lost): (u64, u64) =
+        logs.iter().fold((0, 0), |(k, d), l| (k + l.traffic.received, d + l.traffic.dropped));
+    let robot_seconds = logs.len() as f64 * (end - start);
+    out.messages_per_robot_second = if robot_seconds > 0.0 { sent as f64 / robot_seconds } else { 0.0 };
+    out.bytes_per_message = if sent > 0 { bytes as f64 / sent as f64 } else { 0.0 };
+    out.loss_seen = if kept + lost > 0 { lost as f64 / (kept + lost) as f64 } else { 0.0 };
+    out
+}
+
+/// One pair: contact episodes, episodes with a covered piece, least distance.
+fn account_pair(a: &NodeLog, b: &NodeLog, start: f64, end: f64, horizon: f64) -> (usize, usize, f64) {
+    let mut cuts: Vec<f64> = a.path.iter().chain(&b.path).map(|s| s.time).filter(|&t| t > start && t < end).collect();
+    cuts.push(start);
+    cuts.push(end);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let sum = a.radius + b.radius;
+    let (mut episodes, mut violations, mut least) = (0, 0, f64::INFINITY);
+    let (mut touching, mut covered) = (false, false);
+    for w in cuts.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        let (Some(sa), Some(sb)) = (segment_at(&a.path, t0), segment_at(&b.path, t0)) else { continue };
+        let d = moving_points_distance(sa.position_at(t0), sa.velocity, sb.position_at(t0), sb.velocity, t1 - t0);
+        least = least.min(d);
+        let contact = d < sum;
+        if contact && !touching {
+            episodes += 1;
+            covered = false;
+        }
+        if contact && !covered && (covers(a, b.id, t0, horizon) || covers(b, a.id, t0, horizon)) {
+            covered = true;
+            violations += 1;
+        }
+        touching = contact;
+    }
+    (episodes, violations, least)
+}
+
+/// Whether `log`'s decision in force at `t` covers the pair with `other`.
+fn covers(log: &NodeLog, other: u64, t: f64, horizon: f64) -> bool {
+    let i = log.decisions.partition_point(|d| d.time <= t);
+    let Some(d) = i.checked_sub(1).map(|i| &log.decisions[i]) else { return false };
+    d.proved_free
+        && t < d.time + horizon
+        && !d.against.iter().any(|s| s.id == other && s.model == intervade_swarm::Model::Yielding)
+}

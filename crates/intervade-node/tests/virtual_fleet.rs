@@ -1,0 +1,23 @@
+//! The asynchronous protocol in virtual time: 30 robots swap on a sphere, each deciding on
+//! its own clock at its own phase, over links with latency, jitter, loss and clock offsets.
+//! A late or lost message never breaks a proof (0 guarantee violations); a lying robot does.
+
+use intervade_node::{run_virtual, Faults, FleetRun, Swap};
+
+fn run(latency: f64, loss: f64, clock_offset: f64, seed: u64) -> intervade_node::FleetOutcome {
+    let faults = Faults { latency, jitter: latency / 4.0, loss };
+    let run = FleetRun { faults, clock_offset, seed, ..FleetRun::default() };
+    let (out, _) = run_virtual(&Swap::default(), &run).unwrap();
+    println!("latency {latency} loss {loss} offset {clock_offset} seed {seed}: {out:?}");
+    out
+}
+
+#[test]
+fn late_lost_and_offset_messages_never_break_a_proof() {
+    for (latency, loss, offset, seed) in [(0.0, 0.0, 0.0, 1), (0.05, 0.1, 0.02, 2), (0.2, 0.3, 0.02, 3)] {
+        let out = run(latency, loss, offset, seed);
+        assert_eq!(out.violations, 0, "{out:?}");
+        assert_eq!(out.collisions, 0, "{out:?}");
+        assert_eq!(out.reached, 30, "{out:?}");
+    }
+}

@@ -1,0 +1,107 @@
+//! The asynchronous protocol (`docs/decentralised.md`): robots decide on their own clocks from
+//! the last message heard of each neighbour, however late, with clocks that differ by at most
+//! `clock_offset`. Each message becomes what it proves of its sender at the receiver's `now`;
+//! the decision is then the per-robot decision against those states, every neighbour random
+//! from there. No rounds, no priorities: every decision covers every pair on its own.
+//!
+//! A message stamped `t` with command `c` says its sender took `c` at `t` (its clock) and
+//! holds it until `t + dt`. On the receiver's clock the message's age `a = now − t` is known up
+//! to the offset: the true age lies in `[a − ε, a + ε]`, `ε = clock_offset`.
+//! - **Committed** (`0 <= a − ε` and `a + ε <= dt`): the sender is on its command now, at
+//!   `p + v(c)·[a − ε, a + ε]` with the command's speed and heading. From now on it is random
+//!   within its limits: during the receiver's step `k` it has changed its command at most `k + 1`
+//!   times (its steps are `dt` long too), which is what the random model allows.
+//! - **Committed, then aged** (`a − ε >= 0`, `a + ε > dt`): at `t + dt` it was at `p + v(c)·dt`
+//!   with the command's speed and heading; since then it obeyed its limits: that state aged by
+//!   `a + ε − dt`.
+//! - **Stale** (no command, or `a − ε < 0`: the command may not have started): the message's
+//!   state aged by `|a| + ε`.
+
+use crate::decision::{AgentDecision, Model};
+use crate::error::SwarmError;
+use crate::measured::{grow, Measured};
+use crate::message::Message;
+use crate::robot::{Robot, Surroundings};
+use intervade::secondary::SensedState;
+use intervade::{CommandBox, IBox3, Interval};
+
+/// A yaw interval at least this wide holds every heading.
+const FULL_TURN: f64 = 2.0 * core::f64::consts::PI;
+
+/// What `m` proves of its sender's state at `now`, and how ([`Model::Committed`] or
+/// [`Model::Stale`]). `dt`: every robot's step; `clock_offset`: the bound on the difference of
+/// the two clocks (s, `>= 0`).
+pub fn sender_state(m: &Message, now: f64, dt: f64, clock_offset: f64) -> (SensedState, Model) {
+    let age = now - m.stamp();
+    let (first, last) = (age - clock_offset, age + clock_offset);
+    let Some(c) = m.command.filter(|_| first >= 0.0) else {
+        let aged =
+            Measured { time: 0.0, state: m.state.state }.aged(age.abs() + clock_offset, &m.limits, m.limits.speed_max);
+        return (full_turn(aged), Model::Stale);
+    };
+    let velocity = CommandBox::point(c).velocity_enclosure();
+    let on_command = |ages: Interval| SensedState {
+        // p + v·[ages]: outward-rounded interval products and sums.
+        position: m.state.state.position + velocity.mul_interval(ages),
+        speed: Interval::point(c.speed),
+        yaw: Interval::point(c.yaw),
+        pitch: Interval::point(c.pitch),
+    };
+    if last <= dt {
+        return (with_slack(on_command(Interval::new_unchecked(first, last))), Model::Committed);
+    }
+    let at_end = Measured { time: 0.0, state: with_slack(on_command(Interval::point(dt))) };
+    (full_turn(at_end.aged(last - dt, &m.limits, m.limits.speed_max)), Model::Committed)
+}
+
+/// `first`, `last` and `dt` are differences of clock readings, rounded: one slack of the aging's
+/// arithmetic on each side of the box absorbs their error times the speed.
+fn with_slack(mut s: SensedState) -> SensedState {
+    let p: IBox3 = s.position;
+    s.position = IBox3::new(grow(p.x, f64::EPSILON), grow(p.y, f64::EPSILON), grow(p.z, f64::EPSILON));
+    s
+}
+
+/// A yaw interval of a full turn or more holds every heading: kept at `[−π, π]`, so that a
+/// long age never takes it past the core's bound on yaw.
+fn full_turn(mut s: SensedState) -> SensedState {
+    if s.yaw.hi - s.yaw.lo >= FULL_TURN {
+        s.yaw = Interval::new_unchecked(-core::f64::consts::PI, core::f64::consts::PI);
+    }
+    s
+}
+
+impl Robot {
+    /// Decides at `now` (its own clock) from the last message heard of each neighbour, on
+    /// clocks that differ from its own by at most `clock_offset` (s): each message taken by
+    /// [`sender_state`] (`Committed` or `Stale` in the decision's `against`), nobody waited for
+    /// or taken as yielding. Every robot of a group must decide with the same `dt` (its
+    /// config's) and hold each command for that long.
+    pub fn decide_asynchronous(
+        &self,
+        own: &Measured,
+        around: &Surroundings,
+        now: f64,
+        clock_offset: f64,
+    ) -> Result<(AgentDecision, Message), SwarmError> {
+        crate::config_check::finite("now", now)?;
+        crate::config_check::non_negative("clock_offset", clock_offset)?;
+        let dt = self.config().dt;
+        let mut models = Vec::with_capacity(around.messages.len());
+        let mut heard = Vec::with_capacity(around.messages.len());
+        for (k, m) in around.messages.iter().enumerate().filter(|(_, m)| m.id != self.id) {
+            m.validate("").map_err(|e| e.under(&format!("messages[{k}]")))?;
+            let (state, model) = sender_state(m, now, dt, clock_offset);
+            heard.push(Message { state: Measured { time: now, state }, command: None, ..*m });
+            models.push((m.id, model));
+        }
+        let around = Surroundings { messages: &heard, ..*around };
+        let (mut decision, message) = self.decide_in_round(own, &around, now, false)?;
+        for a in &mut decision.against {
+            if let Some(&(_, model)) = models.iter().find(|(id, _)| *id == a.id) {
+                a.model = model;
+            }
+        }
+        Ok((decision, message))
+    }
+}
