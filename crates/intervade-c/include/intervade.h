@@ -531,6 +531,11 @@ enum intervade_model
    * A static obstacle.
    */
   INTERVADE_MODEL_OBSTACLE = 7,
+  /**
+   * A cooperative neighbour heard on its own clock (the asynchronous protocol): on the
+   * command of its last message while that command holds, random from there.
+   */
+  INTERVADE_MODEL_COMMITTED = 8,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
