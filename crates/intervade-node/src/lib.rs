@@ -25,6 +25,7 @@ mod record;
 mod swap;
 mod trajectory;
 mod virtual_fleet;
+pub mod wall_clock;
 mod zenoh_link;
 
 pub use accounting::{account, FleetOutcome};
@@ -35,7 +36,7 @@ pub use faults::{Faults, Faulty};
 pub use inbox::Inbox;
 pub use link::{Link, Traffic};
 pub use memory_link::{MemoryBus, MemoryLink};
-pub use node::{NodeSettings, RobotNode};
+pub use node::{check_settings, NodeSettings, RobotNode};
 pub use record::{DecisionRecord, NodeLog};
 pub use swap::Swap;
 pub use trajectory::{segment_at, Segment};

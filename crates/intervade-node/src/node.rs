@@ -171,7 +171,8 @@ impl<L: Link> RobotNode<L> {
     }
 }
 
-fn check_settings(s: &NodeSettings, dt: f64) -> Result<(), NodeError> {
+/// Checks a node's settings against the protocol's step `dt`.
+pub fn check_settings(s: &NodeSettings, dt: f64) -> Result<(), NodeError> {
     for (field, x) in
         [("clock_offset", s.clock_offset), ("position_noise", s.position_noise), ("tolerance", s.tolerance)]
     {

@@ -67,6 +67,8 @@ pub struct NodeLog {
     pub reached_at: Option<f64>,
     /// Messages and bytes.
     pub traffic: Traffic,
+    /// Ticks of its clock it missed (it was late by more than a step).
+    pub late_ticks: u64,
 }
 
 impl NodeLog {
@@ -81,6 +83,7 @@ impl NodeLog {
             decisions: Vec::new(),
             reached_at: None,
             traffic: Traffic::default(),
+            late_ticks: 0,
         }
     }
 }
