@@ -5,7 +5,8 @@
 //! pair over each such piece is exact (`moving_points_distance`). A pair is in contact on a
 //! piece when it is below the sum of radii; a contact episode is a run of such pieces. A piece
 //! in contact is a guarantee violation when a decision of either robot covers it: proved free,
-//! in force (the robot's last decision at or before the piece's start), and the piece starts
+//! applied as decided,
+//! in force (its last decision at or before the piece's start), and the piece starts
 //! within that decision's horizon.
 
 use crate::record::NodeLog;
@@ -101,7 +102,9 @@ fn account_pair(a: &NodeLog, b: &NodeLog, start: f64, end: f64, horizon: f64) ->
 fn covers(log: &NodeLog, other: u64, t: f64, horizon: f64) -> bool {
     let i = log.decisions.partition_point(|d| d.time <= t);
     let Some(d) = i.checked_sub(1).map(|i| &log.decisions[i]) else { return false };
+    // A decision proves the command it decided, not another one applied (a lying node's).
     d.proved_free
+        && d.applied == d.command
         && t < d.time + horizon
         && !d.against.iter().any(|s| s.id == other && s.model == intervade_swarm::Model::Yielding)
 }

@@ -21,3 +21,21 @@ fn late_lost_and_offset_messages_never_break_a_proof() {
         assert_eq!(out.reached, 30, "{out:?}");
     }
 }
+
+#[test]
+fn a_robot_that_lies_about_its_command_is_caught_by_the_accounting() {
+    // Robot 0 announces the command it decided but flies straight to its antipode: through
+    // the crowd, where the others' proofs took it at its word.
+    let run = FleetRun { liar: Some(0), time_limit: 40.0, ..FleetRun::default() };
+    let (out, _) = run_virtual(&Swap::default(), &run).unwrap();
+    println!("liar: {out:?}");
+    assert!(out.collisions > 0, "{out:?}");
+    assert!(out.violations > 0, "{out:?}");
+}
+
+#[test]
+fn the_synchronous_simulator_runs_the_same_swap() {
+    let m = intervade_node::run_synchronous(&Swap::default(), 0.01, 2000).unwrap();
+    println!("synchronous: reached {} makespan {} collisions {}", m.reached, m.makespan_s, m.collisions);
+    assert_eq!((m.collisions, m.guarantee_violations, m.reached), (0, 0, 30));
+}

@@ -13,9 +13,14 @@
 //!   times (its steps are `dt` long too), which is what the random model allows.
 //! - **Committed, then aged** (`a − ε >= 0`, `a + ε > dt`): at `t + dt` it was at `p + v(c)·dt`
 //!   with the command's speed and heading; since then it obeyed its limits: that state aged by
-//!   `a + ε − dt`.
+//!   `a + ε − dt`, its positions joined with `p + v(c)·[a − ε, dt]` when the true age may still
+//!   be within the command's step.
 //! - **Stale** (no command, or `a − ε < 0`: the command may not have started): the message's
 //!   state aged by `|a| + ε`.
+//!
+//! Aging here counts whole steps for the rates (`aged_in_steps`): a sender changes its command
+//! at once at each step start, so over an age that holds part of a step it may have changed by a
+//! whole step.
 
 use crate::decision::{AgentDecision, Model};
 use crate::error::SwarmError;
@@ -35,9 +40,7 @@ pub fn sender_state(m: &Message, now: f64, dt: f64, clock_offset: f64) -> (Sense
     let age = now - m.stamp();
     let (first, last) = (age - clock_offset, age + clock_offset);
     let Some(c) = m.command.filter(|_| first >= 0.0) else {
-        let aged =
-            Measured { time: 0.0, state: m.state.state }.aged(age.abs() + clock_offset, &m.limits, m.limits.speed_max);
-        return (full_turn(aged), Model::Stale);
+        return (aged_in_steps(&m.state.state, m, age.abs() + clock_offset, dt), Model::Stale);
     };
     let velocity = CommandBox::point(c).velocity_enclosure();
     let on_command = |ages: Interval| SensedState {
@@ -50,8 +53,25 @@ pub fn sender_state(m: &Message, now: f64, dt: f64, clock_offset: f64) -> (Sense
     if last <= dt {
         return (with_slack(on_command(Interval::new_unchecked(first, last))), Model::Committed);
     }
-    let at_end = Measured { time: 0.0, state: with_slack(on_command(Interval::point(dt))) };
-    (full_turn(at_end.aged(last - dt, &m.limits, m.limits.speed_max)), Model::Committed)
+    let at_end = with_slack(on_command(Interval::point(dt)));
+    let mut after = aged_in_steps(&at_end, m, last - dt, dt);
+    if first < dt {
+        // The true age may still be within the command's step: its path up to the step's end.
+        after.position = after.position.hull(with_slack(on_command(Interval::new_unchecked(first, dt))).position);
+    }
+    (after, Model::Committed)
+}
+
+/// `state` aged by `age` (`>= 0`) for a sender whose command changes once a step: its position
+/// by `speed_max·age`; its speed, yaw and pitch by their rates times whole steps,
+/// `dt·⌈age/dt⌉`, since a step-wise sender may change by a whole step at each of the
+/// `⌈age/dt⌉` step starts the age can hold (and the random model from now allows one more per
+/// step of the horizon, the one at the start of each).
+fn aged_in_steps(state: &SensedState, m: &Message, age: f64, dt: f64) -> SensedState {
+    let at = Measured { time: 0.0, state: *state };
+    let position = at.aged(age, &m.limits, m.limits.speed_max).position;
+    let rates = at.aged(dt * (age / dt).ceil(), &m.limits, m.limits.speed_max);
+    full_turn(SensedState { position, ..rates })
 }
 
 /// `first`, `last` and `dt` are differences of clock readings, rounded: one slack of the aging's
