@@ -207,3 +207,39 @@ def test_split_collision_sets_free_the_commands_their_hull_hides() -> None:
     assert with_refine.command == sideways and without.command == sideways
     assert with_refine.tests >= without.tests
     assert all(least_distance(d.command) >= 1.0 for d in (with_refine, without))
+
+
+def _least_distance(c: iv.Command, centre: np.ndarray, horizon: float) -> float:
+    """Least distance over [0, horizon] of the straight path under `c` from the origin."""
+    v, p = np.array(c.velocity()), -centre
+    t = min(max(-p.dot(v) / v.dot(v), 0.0), horizon) if v.dot(v) > 0 else 0.0
+    return float(np.linalg.norm(p + v * t))
+
+
+def test_fallback_keeps_off_the_wall_behind_a_mover() -> None:
+    """Twin of crates/intervade/tests/fallback.rs: a pillar 0.2 m ahead, a random mover
+    behind at full speed; nothing is provable, and the fallback does not run into the pillar
+    to keep more room from the mover's worst case."""
+    dt, lim = 0.125, iv.Limits(0.0, 2.0, 2.0, 2.0, 0.0, 0.0)
+    robot = iv.Agent(iv.AgentState((0, 0, 0), 0.25), lim, 0.5)
+    wall = np.array([1.2, 0.0, 0.0])
+    mover = iv.AgentState((-1.3, 0.0, 0.0), 2.0)
+    around = [iv.Secondary.sphere(wall, 0.5), iv.Secondary.random(mover, lim, dt, 0.5)]
+    horizon = 4 * dt
+    d = iv.decide(robot, iv.Command(2.0, 0.0), around, iv.Config(horizon=horizon))
+    assert not d.proved_free and d.fallback == "max_clearance"
+    assert _least_distance(iv.Command(0.0, 0.0), wall, horizon) >= 1.0
+    assert _least_distance(d.command, wall, horizon) >= 1.0, d.command
+
+
+def test_fallback_in_contact_turns_toward_the_preferred_heading() -> None:
+    """Twin of crates/intervade/tests/fallback.rs: stopped within contact distance of a
+    pillar ahead, it stays put and turns toward the preferred heading (left) as far as one
+    step allows, instead of braking on its heading for good."""
+    lim = iv.Limits(0.0, 2.0, 2.0, 2.0, 0.0, 0.0)
+    robot = iv.Agent(iv.AgentState((0, 0, 0), 0.0), lim, 0.5)
+    pillar = [iv.Secondary.sphere((0.9, 0.0, 0.0), 0.5)]
+    d = iv.decide(robot, iv.Command(2.0, 2.5), pillar, iv.Config(horizon=0.5))
+    assert not d.proved_free and d.fallback == "max_clearance"
+    assert d.command.speed == 0.0
+    assert d.command.yaw == d.admissible.yaw.hi

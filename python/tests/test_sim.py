@@ -232,6 +232,14 @@ def test_metrics_table_columns_and_cells() -> None:
         iv.metrics_table([1, 2])
 
 
+def test_obstacles_scenario_without_contact_and_few_fallbacks() -> None:
+    """Twin of crates/intervade-sim/tests/obstacles_fallback.rs: the standard obstacles run
+    (bisect, seed 1, 800 steps) has no contact and at most 60 steps in the fallback."""
+    m = iv.simulate("obstacles", "bisect", seed=1, steps=800, record_trajectories=False).metrics
+    assert m.collisions == 0 and m.guarantee_violations == 0, m
+    assert m.empty_free_set_steps <= 60, m
+
+
 def test_simulate_by_name() -> None:
     r = iv.simulate("table1", steps=4)
     assert r.scenario == "table1" and r.metrics.steps == 4

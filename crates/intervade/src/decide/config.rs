@@ -76,7 +76,9 @@ pub enum Strategy {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
 pub enum Fallback {
-    /// The candidate with the greatest clearance lower bound.
+    /// The candidate with the greatest clearance lower bound from the static obstacles and
+    /// known movers (capped at 0), then from every secondary, then the strategy's choice
+    /// (`decide/fallback.rs`).
     MaxClearance,
     /// Least admissible speed on the current heading.
     Brake,

@@ -1,6 +1,7 @@
 //! The façade: one primary, its secondaries, a configuration → one command (docs/design.md §5).
 
 use super::candidates::{braking, for_each_box_candidate, for_each_paving_candidate, free_of_boxes, outside};
+use super::fallback::most_clear;
 use super::fast_path::cull_and_try;
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
@@ -10,7 +11,7 @@ use crate::error::{finite, yaw, Error};
 use crate::interval::Inclusion;
 use crate::model::{Agent, Command, CommandBox};
 use crate::real::Real;
-use crate::secondary::Secondary;
+use crate::secondary::{Motion, Secondary};
 
 /// Chooses the next command of `agent` by `config.strategy`.
 ///
@@ -181,22 +182,12 @@ pub fn decide_with<'s>(
     decision.fallback = Some(config.fallback);
     decision.command = match config.fallback {
         Fallback::Brake => braking(&u, &current),
-        Fallback::MaxClearance => most_clear(&problem, &u, &target, &current, config.grid),
+        Fallback::MaxClearance => {
+            let known = |j: usize| {
+                matches!(secondaries[j].motion, Motion::Static(_) | Motion::ConstantVelocity(_) | Motion::Waypoints(_))
+            };
+            most_clear(&problem, &u, &target, &current, config.grid, known, |c| score(&problem, c))
+        }
     };
     Ok(decision)
-}
-
-/// Candidates per dimension of the fallback's search (its cost grows with the cube).
-const FALLBACK_GRID: usize = 3;
-
-/// The candidate of greatest clearance lower bound (the fallback).
-fn most_clear(problem: &Problem, u: &CommandBox, target: &Command, current: &Command, grid: usize) -> Command {
-    let mut best = (Real::NEG_INFINITY, braking(u, current));
-    for_each_box_candidate(u, target, current, &[], grid.min(FALLBACK_GRID), |c| {
-        let clearance = problem.clearance(&c, best.0);
-        if clearance > best.0 {
-            best = (clearance, c);
-        }
-    });
-    best.1
 }

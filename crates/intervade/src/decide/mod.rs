@@ -6,6 +6,7 @@ mod config;
 #[allow(clippy::module_inception)]
 mod decide;
 mod decision;
+mod fallback;
 mod fast_path;
 mod paving_tests;
 mod problem;

@@ -130,12 +130,18 @@ impl<'a, 's> Problem<'a, 's> {
     /// Lower bound of the smallest clearance of command `c` over all secondaries (m); stops
     /// early, returning a value `<= floor`, once it is known not to exceed `floor`.
     pub(crate) fn clearance(&self, c: &Command, floor: Real) -> Real {
+        self.clearance_among(c, floor, |_| true)
+    }
+
+    /// [`Problem::clearance`] over the secondaries `j` with `which(j)` (`INFINITY` if none).
+    pub(crate) fn clearance_among(&self, c: &Command, floor: Real, which: impl Fn(usize) -> bool) -> Real {
         let b = CommandBox::point(*c);
         let direction = direction_enclosure(b.yaw, b.pitch);
         let then = self.then(&b, direction);
         let motion = PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then };
         let mut least = Real::INFINITY;
-        for s in self.secondaries.iter().flatten() {
+        let chosen = self.secondaries.iter().enumerate().filter(|&(j, _)| which(j));
+        for s in chosen.filter_map(|(_, s)| s.as_ref()) {
             least = least.min(clearance_motion_secondary(&motion, s, self.reach(s), self.horizon, CLEARANCE_SLICES));
             if least <= floor {
                 break;
