@@ -59,6 +59,7 @@ from ._native import (
     Robot,
     Swarm,
     SwarmConfig,
+    sender_state,
 )
 from . import _native
 from ._simulate import METHODS, SimResult, compare, metrics_table, simulate
@@ -107,6 +108,7 @@ __all__ = [
     "Robot",
     "Swarm",
     "SwarmConfig",
+    "sender_state",
 ]
 
 

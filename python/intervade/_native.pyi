@@ -487,6 +487,12 @@ class Decision:
     def paving(self) -> Optional[PavingCounts]:
         """Paving counts (None for seed and bisect)."""
 
+def sender_state(message: Message, now: float, dt: float, clock_offset: float) -> Tuple[SensedState, str]:
+    """What `message` proves of its sender's state at `now` (the receiver's clock), when every
+    robot holds its command for `dt` and clocks differ by at most `clock_offset` (s): the
+    state and how it was taken, "committed" or "stale" (`docs/decentralised.md`).
+    """
+
 def decide(
     agent: Agent,
     preferred: Command,
@@ -1335,6 +1341,21 @@ class Robot:
     ) -> Tuple[AgentDecision, Message]:
         """As `decide`, saying whether undecided lower-priority neighbours yield (the façade's
         last round, where everyone left decides at once, says no).
+        """
+    def decide_asynchronous(
+        self,
+        own: Measured,
+        messages: Optional[Iterable[Message]] = None,
+        movers: Optional[Iterable[Mover]] = None,
+        obstacles: Optional[Iterable[Obstacle]] = None,
+        *,
+        now: float,
+        clock_offset: float,
+    ) -> Tuple[AgentDecision, Message]:
+        """Decides at `now` (its own clock) by the asynchronous protocol (`docs/decentralised.md`):
+        from the last message heard of each neighbour, however late, on clocks that differ
+        from its own by at most `clock_offset` (s). Each message is taken as "committed" or
+        "stale"; nobody is waited for or taken as yielding.
         """
 
 class Outcome:

@@ -49,6 +49,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<decide::PyPavingCounts>()?;
     m.add_class::<decide::PyDecision>()?;
     m.add_function(wrap_pyfunction!(decide::decide, m)?)?;
+    m.add_function(wrap_pyfunction!(message::sender_state, m)?)?;
     m.add_function(wrap_pyfunction!(decide::test_sector_sector, m)?)?;
     m.add_function(wrap_pyfunction!(batch::decide_batch, m)?)?;
     m.add_function(wrap_pyfunction!(batch::_batch_rust_seconds, m)?)?;

@@ -213,3 +213,12 @@ impl PyMessage {
         )
     }
 }
+
+/// What `message` proves of its sender's state at `now` (the receiver's clock), when every
+/// robot holds its command for `dt` and clocks differ by at most `clock_offset` (s): the
+/// state and how it was taken, "committed" or "stale" (`docs/decentralised.md`).
+#[pyfunction]
+pub fn sender_state(message: PyRef<'_, PyMessage>, now: f64, dt: f64, clock_offset: f64) -> (PySensedState, String) {
+    let (state, model) = intervade_swarm::sender_state(&message.0, now, dt, clock_offset);
+    (PySensedState(state), crate::convert::name_of(&model))
+}

@@ -203,6 +203,28 @@ impl PyRobot {
         Ok((PyAgentDecision(d), PyMessage(m)))
     }
 
+    /// Decides at `now` (its own clock) by the asynchronous protocol (`docs/decentralised.md`):
+    /// from the last message heard of each neighbour, however late, on clocks that differ
+    /// from its own by at most `clock_offset` (s). Each message is taken as "committed" or
+    /// "stale"; nobody is waited for or taken as yielding.
+    #[pyo3(signature = (own, messages=None, movers=None, obstacles=None, *, now, clock_offset))]
+    #[allow(clippy::too_many_arguments)]
+    fn decide_asynchronous(
+        &self,
+        py: Python<'_>,
+        own: PyRef<'_, PyMeasured>,
+        messages: Option<&Bound<'_, PyAny>>,
+        movers: Option<&Bound<'_, PyAny>>,
+        obstacles: Option<&Bound<'_, PyAny>>,
+        now: f64,
+        clock_offset: f64,
+    ) -> PyResult<(PyAgentDecision, PyMessage)> {
+        let (robot, own, around) = (self.0.clone(), own.0, Around::new(messages, movers, obstacles)?);
+        let out = py.detach(|| robot.decide_asynchronous(&own, &around.surroundings(), now, clock_offset));
+        let (d, m) = out.map_err(swarm_err)?;
+        Ok((PyAgentDecision(d), PyMessage(m)))
+    }
+
     fn __repr__(&self) -> String {
         format!("Robot(id={}, radius={:?}, {})", self.0.id, self.0.radius, PyLimits(self.0.limits).__repr__())
     }
