@@ -5,9 +5,10 @@ use super::fallback::most_clear;
 use super::fast_path::cull_and_try;
 use super::problem::Problem;
 use super::strategy_cost::{builtin_cost, CostContext};
-use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
+use super::{Buffers, Config, Continuation, Decision, Fallback, Method, SecondaryResult};
 use crate::collision::{bisect_pieces, pave, seed_collision_box, Active, Pieces};
 use crate::error::{finite, yaw, Error};
+use crate::inclusion::BrakingMemo;
 use crate::interval::Inclusion;
 use crate::model::{Agent, Command, CommandBox};
 use crate::real::Real;
@@ -85,7 +86,8 @@ pub fn decide_with<'s>(
     for p in buffers.prepared[..n].iter_mut().flatten() {
         p.cache_slices(config.horizon);
     }
-    let mut problem = Problem::new(agent, config, &u, &buffers.prepared[..n]);
+    let mut braking_memo = (config.continuation == Continuation::Brake).then(BrakingMemo::new);
+    let mut problem = Problem::new(agent, config, &u, &buffers.prepared[..n], braking_memo.as_mut());
     problem.tests = fast.tests;
     let mut best: Option<(Real, Command)> = None;
     let mut consider = |p: &Problem, c: Command| {

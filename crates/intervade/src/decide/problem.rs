@@ -2,7 +2,8 @@
 
 use super::{Config, Continuation};
 use crate::inclusion::{
-    clearance_motion_secondary, test_free_or_not, test_motion_secondary, PrimaryMotion, TimeBisection,
+    clearance_motion_secondary, test_free_or_not, test_motion_secondary, test_remembering, BrakingMemo, PrimaryMotion,
+    TimeBisection,
 };
 use crate::interval::{IBox3, Inclusion, Interval, SinCosMemo};
 use crate::model::{direction_enclosure, direction_from, Agent, BrakingPath, Command, CommandBox, Limits, Vec3};
@@ -47,6 +48,10 @@ pub(crate) struct Problem<'a, 's> {
     /// other, and each of its boxes shares an end with the one before.
     yaw_trig: SinCosMemo,
     pitch_trig: SinCosMemo,
+    /// The braking path along its direction per time slice, for the last speed interval
+    /// (`Continuation::Brake` only: a kilobyte not to clear otherwise; held by reference, so
+    /// that the problem is small to move).
+    braking_memo: Option<&'a mut BrakingMemo>,
 }
 
 impl<'a, 's> Problem<'a, 's> {
@@ -55,6 +60,7 @@ impl<'a, 's> Problem<'a, 's> {
         config: &Config,
         admissible: &CommandBox,
         secondaries: &'a [Option<Prepared<'s>>],
+        braking_memo: Option<&'a mut BrakingMemo>,
     ) -> Self {
         Self {
             position: agent.state.position,
@@ -69,6 +75,7 @@ impl<'a, 's> Problem<'a, 's> {
             direction: None,
             yaw_trig: SinCosMemo::new(),
             pitch_trig: SinCosMemo::new(),
+            braking_memo,
         }
     }
 
@@ -114,10 +121,16 @@ impl<'a, 's> Problem<'a, 's> {
     /// The test of `motion` against secondary `j`: exact, or (`exact` false) exact only in
     /// whether it is `Free`.
     pub(crate) fn test_motion(&mut self, motion: &PrimaryMotion, j: usize, exact: bool) -> Inclusion {
-        let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
+        let secondaries = self.secondaries;
+        let Some(s) = &secondaries[j] else { return Inclusion::Free };
         self.tests += 1;
-        let test = if exact { test_motion_secondary } else { test_free_or_not };
-        test(motion, s, self.reach(s), self.horizon, self.time)
+        let run = (self.reach(s), self.horizon, self.time);
+        match self.braking_memo.as_deref_mut() {
+            Some(memo) => test_remembering(motion, s, run, !exact, memo),
+            // Holding the command: no braking path to remember.
+            None if exact => test_motion_secondary(motion, s, run.0, run.1, run.2),
+            None => test_free_or_not(motion, s, run.0, run.1, run.2),
+        }
     }
 
     /// Whether box `b` is proved free of every secondary `j` with `active(j)`, stopping at the

@@ -14,6 +14,7 @@
 //! primary's positions as an affine form too, `X(t) = (P − S) + (t − t0)·(V − W)`, and the
 //! same two bounds.
 
+use super::braking_memo::{BrakingSlices, Direct};
 use crate::interval::{down, up, IBox3, Inclusion, Interval};
 use crate::model::{BrakingPath, Vec3};
 use crate::real::Real;
@@ -66,7 +67,7 @@ pub fn test_motion_secondary(
     horizon: Real,
     budget: TimeBisection,
 ) -> Inclusion {
-    bisect_time(primary, secondary, reach, horizon, budget, false).0
+    bisect_time(primary, secondary, reach, horizon, budget, false, &mut Direct).0
 }
 
 /// [`test_motion_secondary`] for a caller that asks only whether the box is free: `Free`
@@ -81,7 +82,20 @@ pub(crate) fn test_free_or_not(
     horizon: Real,
     budget: TimeBisection,
 ) -> Inclusion {
-    bisect_time(primary, secondary, reach, horizon, budget, true).0
+    bisect_time(primary, secondary, reach, horizon, budget, true, &mut Direct).0
+}
+
+/// [`test_motion_secondary`] (or, with `free_only`, [`test_free_or_not`]) reading the primary's
+/// braking path from `memo` (a `BrakingMemo` only the tests of one decision share): the same
+/// outcome.
+pub(crate) fn test_remembering(
+    primary: &PrimaryMotion,
+    secondary: &Prepared,
+    (reach, horizon, budget): (Real, Real, TimeBisection),
+    free_only: bool,
+    memo: &mut impl BrakingSlices,
+) -> Inclusion {
+    bisect_time(primary, secondary, reach, horizon, budget, free_only, memo).0
 }
 
 /// [`test_motion_secondary`] (or, with `free_only`, [`test_free_or_not`]), and the number of
@@ -93,16 +107,17 @@ fn bisect_time(
     horizon: Real,
     budget: TimeBisection,
     free_only: bool,
+    memo: &mut impl BrakingSlices,
 ) -> (Inclusion, usize) {
     let max = budget.max_slices.clamp(1, MAX_SLICES);
     let run = (primary, secondary, reach, horizon, max, free_only);
     // The stack never holds more than `max` slices (see `bisect_time_within`): a stack sized to
     // the budget is not a kilobyte to clear per test.
     match max {
-        ..=4 => bisect_time_within::<4>(run),
-        5..=8 => bisect_time_within::<8>(run),
-        9..=16 => bisect_time_within::<16>(run),
-        _ => bisect_time_within::<MAX_SLICES>(run),
+        ..=4 => bisect_time_within::<4>(run, memo),
+        5..=8 => bisect_time_within::<8>(run, memo),
+        9..=16 => bisect_time_within::<16>(run, memo),
+        _ => bisect_time_within::<MAX_SLICES>(run, memo),
     }
 }
 
@@ -111,6 +126,7 @@ fn bisect_time(
 /// `max - evaluations <= max - 1` slices, and at first one.
 fn bisect_time_within<const N: usize>(
     (primary, secondary, reach, horizon, max, free_only): (&PrimaryMotion, &Prepared, Real, Real, usize, bool),
+    memo: &mut impl BrakingSlices,
 ) -> (Inclusion, usize) {
     let reach2_up = up(reach * reach);
     let reach2_down = down(reach * reach);
@@ -124,7 +140,7 @@ fn bisect_time_within<const N: usize>(
         len -= 1;
         let (t0, t1, node) = stack[len];
         evaluations += 1;
-        match slice(primary, secondary, reach2_up, reach2_down, t0, t1, node) {
+        match slice(primary, secondary, reach2_up, reach2_down, (t0, t1, node), memo) {
             Slice::Free => {}
             Slice::Colliding => return (Inclusion::Colliding, evaluations),
             Slice::Undecided => {
@@ -179,6 +195,17 @@ fn braking_slice(p: &PrimaryMotion, t0: Real, t1: Real) -> Option<Affine> {
     p.then.as_ref().filter(|path| t1 > path.hold).map(|path| path.enclose(t0, t1))
 }
 
+/// [`braking_slice`] of dyadic node `node`, read through `memo`.
+#[inline]
+fn braking_node(
+    p: &PrimaryMotion,
+    (t0, t1, node): (Real, Real, usize),
+    memo: &mut impl BrakingSlices,
+) -> Option<Affine> {
+    let path = p.then.as_ref().filter(|path| t1 > path.hold)?;
+    Some(path.enclose_along(&memo.along(path, node, t0, t1)))
+}
+
 /// `X = (P − S) + τ·(V − W)`, `τ ∈ [0, t1 − t0]`, both positions affine (primary `q`).
 fn relative_box_affine(q: &Affine, a: &Affine, t0: Real, t1: Real) -> IBox3 {
     let tau = Interval::new_unchecked(0.0, up(t1 - t0));
@@ -226,11 +253,10 @@ fn slice(
     s: &Prepared,
     reach2_up: Real,
     reach2_down: Real,
-    t0: Real,
-    t1: Real,
-    node: usize,
+    (t0, t1, node): (Real, Real, usize),
+    memo: &mut impl BrakingSlices,
 ) -> Slice {
-    if let Some(q) = braking_slice(p, t0, t1) {
+    if let Some(q) = braking_node(p, (t0, t1, node), memo) {
         let a = s.enclose_slice(node, t0, t1);
         let x = relative_box_affine(&q, &a, t0, t1);
         return classify(x, reach2_up, reach2_down, |n| projection_lower_affine(&q, &a, n, t0, t1));
@@ -347,7 +373,8 @@ mod tests {
         let primary = super::PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::ZERO, then: None };
         let s = Secondary::sphere(Vec3::new(1.0, 0.0, 0.0), 0.0).unwrap().prepare(horizon).unwrap();
         let budget = super::TimeBisection { max_slices: super::MAX_SLICES };
-        let (inclusion, evaluations) = super::bisect_time(&primary, &s, 1.0, horizon, budget, false);
+        let (inclusion, evaluations) =
+            super::bisect_time(&primary, &s, 1.0, horizon, budget, false, &mut super::Direct);
         (evaluations, inclusion)
     }
 

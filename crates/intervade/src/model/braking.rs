@@ -27,18 +27,28 @@ pub struct BrakingPath {
     pub accel: Real,
     /// Least speed (m/s): braking stops there.
     pub speed_min: Real,
-    /// What every slice reads: the slowest braking's start speed, and when the slowest and
-    /// the fastest braking reach `speed_min` (see [`braked_length`]).
+    /// What every slice reads: the slowest braking's start speed, when the slowest and the
+    /// fastest braking reach `speed_min`, and `a/2` enclosed (see [`braked_length`]).
     slowest: Real,
     stops: [Interval; 2],
+    half_accel: Interval,
+}
+
+/// A braking path over one slice, along its direction: the path lengths at the slice start
+/// and the speeds over the slice.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Along {
+    pub(crate) length: Interval,
+    pub(crate) speeds: Interval,
 }
 
 impl BrakingPath {
     /// The path from `start` along `direction` at `speed` for `hold`, then braking at `accel`
     /// down to `speed_min`.
     pub fn new(start: IBox3, direction: IBox3, speed: Interval, hold: Real, accel: Real, speed_min: Real) -> Self {
-        let mut path =
-            Self { start, direction, speed, hold, accel, speed_min, slowest: 0.0, stops: [Interval::point(0.0); 2] };
+        let half_accel = Interval::point(accel).scale(0.5);
+        let stops = [Interval::point(0.0); 2];
+        let mut path = Self { start, direction, speed, hold, accel, speed_min, slowest: 0.0, stops, half_accel };
         // Speed of the slowest braking: continuous from one step of deceleration below
         // `speed.lo`.
         path.slowest = down(speed.lo - up(accel * hold)).max(speed_min).min(speed.lo);
@@ -48,9 +58,22 @@ impl BrakingPath {
 
     /// Positions over `[t0, t1]` (`0 <= t0 <= t1`).
     pub fn enclose(&self, t0: Real, t1: Real) -> Affine {
-        let length = Interval::new_unchecked(self.length_lower(t0), self.length_upper(t0));
-        let speeds = Interval::new_unchecked(self.speed_lower(t1), self.speed_upper(t0));
-        Affine { base: self.start + self.direction.mul_interval(length), rate: self.direction.mul_interval(speeds) }
+        self.enclose_along(&self.along(t0, t1))
+    }
+
+    /// What [`BrakingPath::enclose`] reads of the path over `[t0, t1]` besides its start and
+    /// direction: a function of the speeds, the step, the deceleration and `speed_min` alone.
+    pub(crate) fn along(&self, t0: Real, t1: Real) -> Along {
+        Along {
+            length: Interval::new_unchecked(self.length_lower(t0), self.length_upper(t0)),
+            speeds: Interval::new_unchecked(self.speed_lower(t1), self.speed_upper(t0)),
+        }
+    }
+
+    /// The positions over a slice from what the path does along its direction there.
+    #[inline]
+    pub(crate) fn enclose_along(&self, a: &Along) -> Affine {
+        Affine { base: self.start + self.direction.mul_interval(a.length), rate: self.direction.mul_interval(a.speeds) }
     }
 
     fn speed_lower(&self, t: Real) -> Real {
@@ -69,27 +92,38 @@ impl BrakingPath {
     }
 
     fn length_lower(&self, t: Real) -> Real {
-        let held = Interval::point(self.speed.lo) * Interval::point(t.min(self.hold));
+        let held = product(self.speed.lo, t.min(self.hold));
         if t <= self.hold {
             return held.lo;
         }
         // The braked length grows with u: round u down.
         let u = down(t - self.hold).max(0.0);
-        (held + braked_length(self.slowest, self.stops[0], u, self.accel, self.speed_min)).lo.max(0.0)
+        (held + braked_length(self.slowest, self.stops[0], u, self.accel, self.half_accel, self.speed_min)).lo.max(0.0)
     }
 
     fn length_upper(&self, t: Real) -> Real {
-        let held = Interval::point(self.speed.hi) * Interval::point(t.min(self.hold));
+        let held = product(self.speed.hi, t.min(self.hold));
         if t <= self.hold {
             return held.hi;
         }
-        (held + braked_length(self.speed.hi, self.stops[1], up(t - self.hold), self.accel, self.speed_min)).hi
+        let u = up(t - self.hold);
+        (held + braked_length(self.speed.hi, self.stops[1], u, self.accel, self.half_accel, self.speed_min)).hi
     }
 }
 
-/// `σ(v, u) = max(v − a·u, s_min)`, enclosed.
+/// `[x·y]` rounded outward: `Interval::point(x) * Interval::point(y)` bit for bit (its four
+/// corner products are this one product), in one multiplication.
+#[inline(always)]
+fn product(x: Real, y: Real) -> Interval {
+    let p = x * y;
+    Interval::new_unchecked(down(p), up(p))
+}
+
+/// `σ(v, u) = max(v − a·u, s_min)`, enclosed. Inlined: each caller reads one end, and the
+/// other is then not computed (so for `braked_length`).
+#[inline(always)]
 fn braked_speed(v: Real, u: Real, a: Real, s_min: Real) -> Interval {
-    let s = Interval::point(v) - Interval::point(a) * Interval::point(u);
+    let s = Interval::point(v) - product(a, u);
     Interval::new_unchecked(s.lo.max(s_min), s.hi.max(s_min))
 }
 
@@ -107,16 +141,17 @@ fn stop_time(v: Real, a: Real, s_min: Real) -> Interval {
 /// `∫₀ᵘ σ(v, w) dw`, enclosed: `v·u − a·u²/2 + a·e²/2` with `e = max(u − u_stop, 0)` and
 /// `u_stop = (v − s_min)/a` from [`stop_time`] (the second term gives back what the parabola
 /// loses after the stop). Exact in real arithmetic, so its interval evaluation encloses it.
-fn braked_length(v: Real, stop: Interval, u: Real, a: Real, s_min: Real) -> Interval {
-    let (v, u) = (Interval::point(v), Interval::point(u));
+/// `half_a` is `a/2` enclosed (`Interval::point(a).scale(0.5)`); both squares are `>= 0`, so
+/// their products by it take `mul_nonnegative` (bit for bit `*`).
+#[inline(always)]
+fn braked_length(v: Real, stop: Interval, u: Real, a: Real, half_a: Interval, s_min: Real) -> Interval {
     if a <= 0.0 {
-        return v * u;
+        return product(v, u);
     }
-    if v.hi <= s_min {
-        return Interval::point(s_min) * u;
+    if v <= s_min {
+        return product(s_min, u);
     }
-    let half_a = Interval::point(a).scale(0.5);
-    let e = u - stop;
+    let e = Interval::point(u) - stop;
     let e = Interval::new_unchecked(e.lo.max(0.0), e.hi.max(0.0));
-    v * u - half_a * u.sqr() + half_a * e.sqr()
+    product(v, u) - half_a.mul_nonnegative(Interval::point(u).sqr()) + half_a.mul_nonnegative(e.sqr())
 }

@@ -10,6 +10,7 @@ mod sector;
 mod state;
 mod vec3;
 
+pub(crate) use braking::Along;
 pub use braking::BrakingPath;
 pub use closest_approach::min_distance_linear;
 pub use command::{Command, MAX_YAW};
