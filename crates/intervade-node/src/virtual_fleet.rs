@@ -6,7 +6,7 @@ use crate::accounting::{account, FleetOutcome};
 use crate::error::NodeError;
 use crate::faults::{Faults, Faulty};
 use crate::memory_link::{MemoryBus, MemoryLink};
-use crate::node::{NodeSettings, RobotNode};
+use crate::node::{check_settings, NodeSettings, RobotNode};
 use crate::record::NodeLog;
 use crate::swap::Swap;
 use serde::{Deserialize, Serialize};
@@ -43,6 +43,23 @@ impl Default for FleetRun {
 }
 
 impl FleetRun {
+    /// Checks every field against `swap`: the faults, the liar's id, the time limit, and each
+    /// node's settings (`check_settings`: the clock offset below the step, …).
+    pub fn validate(&self, swap: &Swap) -> Result<(), NodeError> {
+        self.faults.validate()?;
+        if let Some(id) = self.liar.filter(|&id| id >= swap.robots) {
+            return Err(NodeError::new("run.liar", format!("robot {id} is not below robots = {}", swap.robots)));
+        }
+        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+            return Err(NodeError::new("run.time_limit", format!("must be finite and > 0, got {}", self.time_limit)));
+        }
+        for id in 0..swap.robots {
+            check_settings(&self.node(swap, id).0, swap.dt)?;
+            swap.robot(id)?;
+        }
+        Ok(())
+    }
+
     /// Node `id`'s settings: its clock offset and decision phase (s) drawn from the seed.
     pub fn node(&self, swap: &Swap, id: usize) -> (NodeSettings, f64) {
         let draw = |salt: u64| unit(self.seed, id as u64, salt);
@@ -60,6 +77,7 @@ impl FleetRun {
 
 /// Runs `swap` under `run` in virtual time: the outcome and every node's log.
 pub fn run_virtual(swap: &Swap, run: &FleetRun) -> Result<(FleetOutcome, Vec<NodeLog>), NodeError> {
+    run.validate(swap)?;
     let bus = MemoryBus::default();
     let mut nodes: Vec<RobotNode<MemoryLink>> = Vec::with_capacity(swap.robots);
     let mut next = Vec::with_capacity(swap.robots);

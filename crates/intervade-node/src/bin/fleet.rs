@@ -1,11 +1,14 @@
 //! `intervade-fleet`: a swap of robot processes over Zenoh on this machine. It starts a Zenoh
 //! router, one `intervade-node` process per robot (peers that connect to the router and find
 //! each other), watches their messages until everyone is home or the time limit, says stop,
-//! collects every node's log and accounts for the run in continuous time.
+//! collects every node's log and accounts for the run in continuous time. `--virtual` runs the
+//! same nodes in one process in virtual time; `--synchronous` the same swap in the simulator.
 
 use clap::Parser;
 use intervade_node::wall_clock::unix_seconds;
-use intervade_node::{account, decode, open_session, Faults, FleetRun, NodeError, NodeLog, Swap};
+use intervade_node::{
+    account, decode, open_session, run_synchronous, run_virtual, Faults, FleetRun, NodeError, NodeLog, Swap,
+};
 use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
 use std::time::Duration;
@@ -44,6 +47,13 @@ struct Args {
     /// Where the logs and outcome.json go.
     #[arg(long, default_value = "target/fleet")]
     out: PathBuf,
+    /// Run every node in this process in virtual time (the in-memory transport, the same
+    /// faults) instead of one process per robot over Zenoh.
+    #[arg(long, conflicts_with = "synchronous")]
+    r#virtual: bool,
+    /// Run the same swap in the synchronous simulator instead (every message at once).
+    #[arg(long)]
+    synchronous: bool,
 }
 
 fn main() {
@@ -67,17 +77,21 @@ fn run(args: Args) -> Result<(), NodeError> {
         seed: args.seed,
         ..FleetRun::default()
     };
-    faults.validate()?;
-    // Every node's settings are checked here first, so that a bad flag fails before any process starts.
-    for id in 0..swap.robots {
-        let (settings, _) = fleet_run.node(&swap, id);
-        intervade_node::check_settings(&settings, swap.dt)?;
-        swap.robot(id)?;
+    // Checked here first, so that a bad flag fails before any process starts.
+    fleet_run.validate(&swap)?;
+    if args.synchronous {
+        let m = run_synchronous(&swap, fleet_run.position_noise, 4000)?;
+        return print_report(&args, serde_json::json!({ "swap": swap, "transport": "synchronous", "metrics": m }));
+    }
+    if args.r#virtual {
+        let (outcome, _) = run_virtual(&swap, &fleet_run)?;
+        let report = serde_json::json!({ "swap": swap, "run": fleet_run, "transport": "virtual", "outcome": outcome });
+        return print_report(&args, report);
     }
     std::fs::create_dir_all(&args.out).map_err(|e| NodeError::new("--out", e))?;
     let port = free_port()?;
     let endpoint = format!("tcp/127.0.0.1:{port}");
-    let router = open_session("router", &[], &[endpoint.clone()])?;
+    let router = open_session("router", &[], std::slice::from_ref(&endpoint))?;
     let fleet = format!("swap{}", std::process::id());
     let watch = router
         .declare_subscriber(intervade_node::robots_key(&fleet, "*"))
@@ -123,10 +137,17 @@ fn run(args: Args) -> Result<(), NodeError> {
     }
     let outcome = account(&logs, 0.0, stop_at, swap.horizon);
     let report = serde_json::json!({ "swap": swap, "run": fleet_run, "transport": "zenoh", "mode": args.mode, "outcome": outcome });
+    print_report(&args, report)?;
+    router.close().wait().map_err(|e| NodeError::new("zenoh.close", e))
+}
+
+/// Prints `report` and writes it to `outcome.json` in the output folder.
+fn print_report(args: &Args, report: serde_json::Value) -> Result<(), NodeError> {
     let text = serde_json::to_string_pretty(&report).map_err(|e| NodeError::new("outcome", e))?;
+    std::fs::create_dir_all(&args.out).map_err(|e| NodeError::new("--out", e))?;
     std::fs::write(args.out.join("outcome.json"), &text).map_err(|e| NodeError::new("--out", e))?;
     println!("{text}");
-    router.close().wait().map_err(|e| NodeError::new("zenoh.close", e))
+    Ok(())
 }
 
 /// JSON of the settings passed to the nodes.
