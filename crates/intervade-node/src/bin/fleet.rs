@@ -141,7 +141,7 @@ fn run(args: Args) -> Result<(), NodeError> {
     router.close().wait().map_err(|e| NodeError::new("zenoh.close", e))
 }
 
-/// Prints `report` and writes it to `outcome.json` in the output folder.
+/// Prints `report` and writes it to the output folder as outcome.json.
 fn print_report(args: &Args, report: serde_json::Value) -> Result<(), NodeError> {
     let text = serde_json::to_string_pretty(&report).map_err(|e| NodeError::new("outcome", e))?;
     std::fs::create_dir_all(&args.out).map_err(|e| NodeError::new("--out", e))?;
