@@ -12,7 +12,7 @@ use crate::inbox::Inbox;
 use crate::link::Link;
 use crate::record::{DecisionRecord, NodeLog};
 use intervade::secondary::SensedState;
-use intervade::{Command, IBox3, Interval, Vec3};
+use intervade::{AgentState, Command, IBox3, Interval, Vec3};
 use intervade_swarm::{Measured, Robot, Surroundings, Target};
 use serde::{Deserialize, Serialize};
 
@@ -29,8 +29,8 @@ pub struct NodeSettings {
     pub position_noise: f64,
     /// Distance to the goal (m) at which it counts as home.
     pub tolerance: f64,
-    /// The negative control: it sends the command it decided but drives straight to its goal
-    /// at top speed.
+    /// The negative control: it says it stays parked where it started (its messages carry
+    /// that state and a stop) but drives straight to its goal at top speed.
     pub lie: bool,
     /// Seed of its measurement noise.
     pub seed: u64,
@@ -47,6 +47,8 @@ pub struct RobotNode<L> {
     settings: NodeSettings,
     noise: u64,
     log: NodeLog,
+    /// Its state at the start: what a lying node claims.
+    start: AgentState,
 }
 
 impl<L: Link> RobotNode<L> {
@@ -68,7 +70,8 @@ impl<L: Link> RobotNode<L> {
         let log = NodeLog::new(robot.id, robot.radius, goal, settings);
         let noise = settings.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
         let body = KinematicBody::new(t0, start, yaw);
-        Ok(Self { body, robot, fleet, link, inbox: Inbox::default(), settings, noise, log })
+        let start = body.state_at(t0);
+        Ok(Self { body, robot, fleet, link, inbox: Inbox::default(), settings, noise, log, start })
     }
 
     /// Its clock at true time `t`.
@@ -113,8 +116,12 @@ impl<L: Link> RobotNode<L> {
         let own = self.measure(t);
         let messages = self.inbox.messages();
         let around = Surroundings { messages: &messages, ..Surroundings::default() };
-        let (decision, message) = self.robot.decide_asynchronous(&own, &around, now, self.settings.clock_offset)?;
+        let (decision, mut message) = self.robot.decide_asynchronous(&own, &around, now, self.settings.clock_offset)?;
         let applied = if self.settings.lie { self.straight_to_goal(t) } else { decision.command };
+        if self.settings.lie {
+            message.state = Measured::exact(now, &self.start);
+            message.command = Some(Command::new(0.0, self.start.yaw, 0.0));
+        }
         self.body.apply(t, applied);
         self.link.send(&encode(&message))?;
         let position = self.body.position_at(t);

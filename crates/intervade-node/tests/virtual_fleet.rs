@@ -24,7 +24,7 @@ fn late_lost_and_offset_messages_never_break_a_proof() {
 
 #[test]
 fn a_robot_that_lies_about_its_command_is_caught_by_the_accounting() {
-    // Robot 0 announces the command it decided but flies straight to its antipode: through
+    // Robot 0 says it stays parked at its start but flies straight to its antipode: through
     // the crowd, where the others' proofs took it at its word.
     let run = FleetRun { liar: Some(0), time_limit: 40.0, ..FleetRun::default() };
     let (out, _) = run_virtual(&Swap::default(), &run).unwrap();

@@ -110,8 +110,10 @@ fn run(args: Args) -> Result<(), NodeError> {
             if let Ok(m) = decode(&s.payload().to_bytes()) {
                 let i = m.id as usize;
                 if i < home.len() && m.command.is_some() {
-                    home[i] =
-                        (m.state.state.position.mid() - goals[i]).norm() <= swap.radius + fleet_run.position_noise;
+                    // Home by its own measure: its true position, within the noise of the
+                    // centre, is within the tolerance of its goal (what the node checks).
+                    let off = (m.state.state.position.mid() - goals[i]).norm();
+                    home[i] = off <= swap.radius - fleet_run.position_noise;
                 }
             }
         }
