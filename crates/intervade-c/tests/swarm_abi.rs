@@ -230,6 +230,7 @@ fn model_code(m: ::intervade_swarm::Model) -> i32 {
         ConstantVelocity => 5,
         Waypoints => 6,
         Obstacle => 7,
+        Committed => 8,
     }
 }
 

@@ -29,8 +29,8 @@
 use intervade_core::collision::{MAX_PIECES, MAX_SPLITS};
 use intervade_core::secondary::ConstantVelocity;
 use intervade_core::{
-    decide, decide_with, Agent, AgentState, Command, Config, Continuation, IBox3, Limits, Method, Motion, Secondary,
-    Strategy, Vec3, Workspace,
+    decide, decide_with, Agent, AgentState, Command, Config, Continuation, Fallback, IBox3, Limits, Method, Motion,
+    Secondary, Strategy, Vec3, Workspace,
 };
 use std::cell::Cell;
 
@@ -257,6 +257,13 @@ fn the_count_never_exceeds_the_bound_and_candidates_are_bounded() {
             // One box per secondary.
             _ => candidates_in_one_piece(&a, &config, n),
         };
+        // The max-clearance fallback scores its own candidates by the same cost, for ties:
+        // `4 + min(g, 3)^k` (docs/embedded.md).
+        let fallback = match d.fallback {
+            Some(Fallback::MaxClearance) => 4 + grid.min(3).pow(non_point_dims(&a).len() as u32),
+            _ => 0,
+        };
+        let candidates = candidates + fallback;
         assert!(calls.get() <= candidates, "case {case}: {} candidates > {candidates}", calls.get());
     }
     assert!(reached > 0, "some sampled problem reaches the bound");
