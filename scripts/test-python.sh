@@ -29,7 +29,8 @@ py="$venv/bin/python"
 # maturin's build hook runs `maturin` from PATH: the venv's.
 export PATH="$(cd "$venv" && pwd)/bin:$PATH"
 "$py" -m pip install -q --upgrade pip
-"$py" -m pip install -q "maturin==1.16.0" numpy pytest hypothesis matplotlib
+# eclipse-zenoh: the Python robot node's transport, the same zenoh release as the Rust nodes'.
+"$py" -m pip install -q "maturin==1.16.0" numpy pytest hypothesis matplotlib "eclipse-zenoh==1.10.2"
 # The package itself, built from source with the maturin just installed, for baseline
 # x86-64: no `-C target-cpu` / `-C target-feature` from the environment (the oracle tests'
 # `-C target-cpu=haswell` in scripts/test.sh is given to their command alone).

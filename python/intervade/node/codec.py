@@ -1,0 +1,32 @@
+"""The wire format of a message: JSON of `intervade_swarm::Message` (its serde form, the
+same as `crates/intervade-node/src/codec.rs`), so that Rust and Python nodes share a fleet."""
+
+from __future__ import annotations
+
+import functools
+import json
+
+from intervade import IntervadeError, Message
+
+from .errors import NodeError
+
+
+def encode(m: Message) -> bytes:
+    """The payload of `m` (compact JSON)."""
+    return json.dumps(m.to_dict(), separators=(",", ":")).encode()
+
+
+def decode(payload: bytes) -> Message:
+    """The message of a payload, checked: every field finite and consistent."""
+    return _decode(bytes(payload))
+
+
+# Decoding is a pure function of the payload and a `Message` is immutable: in one process
+# (the virtual fleet) every node receives the same payload and it is parsed once, not once
+# per receiver (JSON and `Message.from_dict` take most of a Python node's time).
+@functools.lru_cache(maxsize=4096)
+def _decode(payload: bytes) -> Message:
+    try:
+        return Message.from_dict(json.loads(payload))
+    except (ValueError, TypeError, KeyError, IntervadeError) as e:
+        raise NodeError("payload", e) from e
