@@ -16,6 +16,9 @@ if [ ${#need_apt[@]} -gt 0 ]; then
     apt_install "${need_apt[@]}"
 fi
 
+# ROS 1 from Debian, for the ROS fleet test (python/tests/test_ros.py).
+bash scripts/install-ros.sh
+
 # Release mode: the soundness property tests check 10^5 samples and are slow unoptimised.
 cargo test --workspace --release
 # The CLI binary that test built (its integration tests run it).

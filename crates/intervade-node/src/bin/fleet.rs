@@ -130,13 +130,13 @@ fn run(args: Args) -> Result<(), NodeError> {
         std::thread::sleep(Duration::from_millis(50));
     }
     let failed = wait_all(&mut children);
-    let logs = read_logs(&args.out, swap.robots)?;
     if failed > 0 {
         return Err(NodeError::new(
             "fleet",
             format!("{failed} node process(es) failed: see {}/robot-*.log", args.out.display()),
         ));
     }
+    let logs = read_logs(&args.out, swap.robots)?;
     let outcome = account(&logs, 0.0, stop_at, swap.horizon);
     let report = serde_json::json!({ "swap": swap, "run": fleet_run, "transport": "zenoh", "mode": args.mode, "outcome": outcome });
     print_report(&args, report)?;
