@@ -57,6 +57,17 @@ def test_paving_free_boxes_hold_the_command() -> None:
         assert u.speed.lo <= b.speed.lo <= b.speed.hi <= u.speed.hi
 
 
+def test_paving_drops_boxes_proved_colliding_without_testing_them() -> None:
+    """Twin of crates/intervade/tests/paving_colliding.rs: a pillar 1.5 m ahead that every
+    admissible command runs into within 2 s costs the paving one test, not its budget."""
+    pillar = [iv.Secondary.sphere((1.5, 0.0, 0.0), 0.3)]
+    config = iv.Config(horizon=2.0, method="paving")
+    d = iv.decide(ROBOT, iv.Command(1.0, 0.0), pillar, config)
+    assert not d.proved_free and d.fallback is not None
+    assert d.paving is not None and d.paving.free == 0 and d.paving.undecided == 0
+    assert d.paving.colliding >= 1 and d.paving.tested <= 4
+
+
 def test_seed_method_runs() -> None:
     around, config, preferred = readme_case()
     d = iv.decide(ROBOT, preferred, around, config.replace(method="seed", steps=(8, 8, 8)))

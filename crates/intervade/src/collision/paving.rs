@@ -3,7 +3,12 @@
 //! Boxes are tested against the secondaries: proved free boxes are kept (their union is the
 //! inner approximation of the free set), boxes where a collision is certain are dropped,
 //! undecided boxes are bisected until they are narrower than `eps` times `U` or the box
-//! budget is spent. Three choices make a budget count (measured in `docs/methods.md`):
+//! budget is spent. Four choices make a budget count (measured in `docs/methods.md`):
+//! - A half that [`PavingTests::all_collide`] proves colliding (every command of it meets
+//!   a secondary: an inner bound, `inclusion::certain_collision`) is dropped at once: it
+//!   takes no test, no place in the queue and no part of the budget. The interval test
+//!   rarely proves a large box colliding, so without it the budget went on halving boxes
+//!   inside a collision set.
 //! - Each box is tested only against the secondaries its parent's test left undecided
 //!   ([`Active`]): a box inside a parent proved free of a secondary is free of it.
 //! - The undecided boxes wait in a priority queue ([`Pending`]), largest first relative to
@@ -13,8 +18,9 @@
 //!   proves anything free, while the budget is better spent where the boundary is. The
 //!   guess only orders the queue; every kept box is proved free by a test.
 //! - A box is halved along the dimension that spreads the positions its commands reach
-//!   the most: at time `t` a speed range `Δs` spreads them over `t·Δs`, a yaw or pitch range
-//!   `Δθ` over about `t·|s|·Δθ`. That spread is what leaves a test undecided; halving the
+//!   the most: at time `t` a speed range `Δs` spreads them over `t·Δs`, a pitch range `Δθ`
+//!   over about `t·|s|·Δθ`, a yaw range over about `t·|s|·cos(pitch)·Δθ` (the yaw circle at
+//!   pitch `γ` has radius `cos γ`; the largest over the box). That spread is what leaves a test undecided; halving the
 //!   widest dimension relative to `U` instead spends tests on angles at low speed, where
 //!   they barely move the primary. Only dimensions wider than `eps` relative to `U` are
 //!   halved.
@@ -47,6 +53,12 @@ pub trait PavingTests {
     /// Whether the nominal motion of `b`'s centre comes within contact of a secondary of
     /// `active`: a guess that orders the queue, never a proof.
     fn centre_collides(&mut self, b: &CommandBox, active: Active) -> bool;
+    /// Whether every command of `b` is proved to collide with some secondary of `active`,
+    /// by a bound cheaper than a test (no test counted): such a half is dropped before it
+    /// takes a place in the queue or the budget. `false` (the default) means "not proved".
+    fn all_collide(&mut self, _b: &CommandBox, _active: Active) -> bool {
+        false
+    }
 }
 
 /// Counts of a paving.
@@ -109,6 +121,10 @@ pub fn pave(
                 Some(dim) if queue.len() + 2 <= queue.capacity() => {
                     let (lo, hi) = b.bisect(dim);
                     for half in [lo, hi] {
+                        if tests.all_collide(&half, active) {
+                            counts.colliding += 1;
+                            continue;
+                        }
                         let guess = if tests.centre_collides(&half, active) { LIKELY_COLLIDING } else { 1.0 };
                         queue.push(Pending { b: half, active, priority: share(&half, &scale) * guess });
                     }
@@ -141,7 +157,13 @@ fn widest(b: &CommandBox, scale: &[Real; DIMS], eps: Real) -> Option<usize> {
     for (dim, &s) in scale.iter().enumerate() {
         let w = b.get(dim).width();
         if s > 0.0 && w / s > eps && b.get(dim).halvable() {
-            let spread = if dim == 0 { w } else { w * fastest };
+            let spread = match dim {
+                0 => w,
+                // At pitch γ a yaw range spreads over a circle of radius cos γ, largest at the
+                // pitch of least |γ| (a guess: any choice is sound).
+                1 => w * fastest * crate::real::cos(b.pitch.mig()),
+                _ => w * fastest,
+            };
             let key = (spread, w / s);
             if key > best_key {
                 best_key = key;
@@ -230,12 +252,18 @@ mod tests {
     }
 
     /// Secondary 0 collides at speeds above 1.3, secondary 1 at yaw above 0.3. Remembers
-    /// the boxes proved free of each, and whether a test asked about a secondary for a box
-    /// inside one proved free of it.
+    /// the boxes proved free of each, whether a test asked about a secondary for a box
+    /// inside one proved free of it, and whether a box beyond a wall (proved colliding
+    /// before any test) was tested.
     struct TwoWalls {
         proved: [[CommandBox; 256]; 2],
         count: [usize; 2],
         asked_again: bool,
+        tested_beyond: bool,
+    }
+
+    fn beyond(b: &CommandBox) -> bool {
+        b.speed.lo > 1.3 || b.yaw.lo > 0.3
     }
 
     fn inside(a: &CommandBox, b: &CommandBox) -> bool {
@@ -244,6 +272,7 @@ mod tests {
 
     impl PavingTests for TwoWalls {
         fn test(&mut self, b: &CommandBox, active: Active) -> (Inclusion, Active) {
+            self.tested_beyond |= beyond(b);
             let (mut all, mut left) = (Inclusion::Free, Active::NONE);
             for (j, (lo, hi)) in [(b.speed.lo, b.speed.hi), (b.yaw.lo, b.yaw.hi)].into_iter().enumerate() {
                 if !active.contains(j) {
@@ -271,19 +300,25 @@ mod tests {
         fn centre_collides(&mut self, b: &CommandBox, _: Active) -> bool {
             b.center().speed > 1.3 || b.center().yaw > 0.3
         }
+        fn all_collide(&mut self, b: &CommandBox, _: Active) -> bool {
+            beyond(b)
+        }
     }
 
-    /// A box is tested only against the secondaries its parent left undecided, every free
-    /// box it keeps lies in the true free set, and most of that set is kept.
+    /// A box is tested only against the secondaries its parent left undecided, a half
+    /// proved colliding is never tested, every free box it keeps lies in the true free set,
+    /// and most of that set is kept.
     #[test]
     fn free_secondaries_are_not_tested_again() {
         let (mut queue, mut free) = ([Pending::EMPTY; 257], [empty(); 257]);
         let mut both = Active::NONE;
         both.insert(0);
         both.insert(1);
-        let mut t = TwoWalls { proved: [[empty(); 256]; 2], count: [0, 0], asked_again: false };
+        let mut t = TwoWalls { proved: [[empty(); 256]; 2], count: [0, 0], asked_again: false, tested_beyond: false };
         let counts = pave(&u(), 0.01, 256, (Inclusion::Undecided, both), &mut queue, &mut free, &mut t);
         assert!(!t.asked_again && t.count[0] > 0 && t.count[1] > 0, "{counts:?}");
+        // Halves proved colliding are dropped untested.
+        assert!(!t.tested_beyond && counts.colliding > 0, "{counts:?}");
         for b in &free[..counts.free] {
             assert!(b.speed.hi <= 1.3 && b.yaw.hi <= 0.3, "{b:?}");
         }

@@ -1,8 +1,10 @@
 //! The paving's questions to the problem (`collision::PavingTests`): a box's test against
-//! the secondaries still active for it, and the nominal guess that orders its queue.
+//! the secondaries still active for it, the proof that drops a box without a test, and the
+//! nominal guess that orders its queue.
 
 use super::problem::Problem;
 use crate::collision::{Active, PavingTests};
+use crate::inclusion::certain_collision;
 use crate::interval::Inclusion;
 use crate::model::{direction_enclosure, min_distance_linear, CommandBox};
 
@@ -11,8 +13,9 @@ impl PavingTests for Problem<'_, '_> {
         let motion = self.motion(b);
         let (mut all, mut left) = (Inclusion::Free, Active::NONE);
         for j in (0..self.secondaries.len()).filter(|&j| active.contains(j)) {
-            // The paving drops colliding boxes: their outcome must be exact.
-            let t = self.test_motion(&motion, j, true);
+            // The paving drops colliding boxes: a `Colliding` must be proved (the exact test;
+            // the path-length test of a still secondary never says it).
+            let t = self.test_paving(b, &motion, j);
             if !t.is_free() {
                 left.insert(j);
             }
@@ -22,6 +25,16 @@ impl PavingTests for Problem<'_, '_> {
             }
         }
         (all, left)
+    }
+
+    /// Whether every command of `b` certainly meets a secondary of `active`
+    /// (`inclusion::certain_collision`: one position box per secondary, no test counted).
+    fn all_collide(&mut self, b: &CommandBox, active: Active) -> bool {
+        let motion = self.motion(b);
+        (0..self.secondaries.len()).filter(|&j| active.contains(j)).any(|j| {
+            let Some(s) = &self.secondaries[j] else { return false };
+            certain_collision(&motion, b, s, self.reach_lower(s), self.horizon)
+        })
     }
 
     /// The centre command's path against each active secondary's nominal motion (the

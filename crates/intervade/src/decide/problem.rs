@@ -2,8 +2,8 @@
 
 use super::{Config, Continuation};
 use crate::inclusion::{
-    clearance_motion_secondary, test_free_or_not, test_motion_secondary, test_remembering, BrakingMemo, PrimaryMotion,
-    TimeBisection,
+    clearance_motion_secondary, still_positions, test_along_path, test_free_or_not, test_motion_secondary,
+    test_remembering, BrakingMemo, PrimaryMotion, TimeBisection,
 };
 use crate::interval::{IBox3, Inclusion, Interval, SinCosMemo};
 use crate::model::{direction_enclosure, direction_from, Agent, BrakingPath, Command, CommandBox, Limits, Vec3};
@@ -83,15 +83,25 @@ impl<'a, 's> Problem<'a, 's> {
         crate::model::contact_distance(self.radius, s.radius, self.margin)
     }
 
-    pub(crate) fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
-        let direction = match self.direction {
+    /// A lower bound of the contact distance with `s`, for proofs of a collision.
+    pub(crate) fn reach_lower(&self, s: &Prepared) -> Real {
+        crate::model::contact_distance_lower(self.radius, s.radius, self.margin)
+    }
+
+    /// Enclosure of the headings `d(yaw, pitch)` of the commands of `b`.
+    pub(crate) fn direction(&mut self, b: &CommandBox) -> IBox3 {
+        match self.direction {
             Some((yaw, pitch, d)) if yaw == b.yaw && pitch == b.pitch => d,
             _ => {
                 let d = direction_from(self.yaw_trig.sin_cos(b.yaw), self.pitch_trig.sin_cos(b.pitch));
                 self.direction = Some((b.yaw, b.pitch, d));
                 d
             }
-        };
+        }
+    }
+
+    pub(crate) fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
+        let direction = self.direction(b);
         PrimaryMotion {
             position: self.position,
             velocity: direction.mul_interval(b.speed),
@@ -131,6 +141,18 @@ impl<'a, 's> Problem<'a, 's> {
             None if exact => test_motion_secondary(motion, s, run.0, run.1, run.2),
             None => test_free_or_not(motion, s, run.0, run.1, run.2),
         }
+    }
+
+    /// The paving's test of box `b` (motion `motion`) against secondary `j`: by path length
+    /// when `j` does not move (`inclusion::test_along_path`: `Free` or `Undecided`), else the
+    /// exact test.
+    pub(crate) fn test_paving(&mut self, b: &CommandBox, motion: &PrimaryMotion, j: usize) -> Inclusion {
+        let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
+        let Some(still) = still_positions(s, self.horizon) else { return self.test_motion(motion, j, true) };
+        let (reach, radius) = (self.reach(s), s.radius);
+        let direction = self.direction(b);
+        self.tests += 1;
+        test_along_path(motion, b, direction, (still, radius), reach, self.horizon, self.time)
     }
 
     /// Whether box `b` is proved free of every secondary `j` with `active(j)`, stopping at the

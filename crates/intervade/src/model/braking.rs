@@ -91,7 +91,8 @@ impl BrakingPath {
         braked_speed(self.speed.hi, down(t - self.hold).max(0.0), self.accel, self.speed_min).hi
     }
 
-    fn length_lower(&self, t: Real) -> Real {
+    /// A lower bound of the path length at time `t` of every speed of the box.
+    pub(crate) fn length_lower(&self, t: Real) -> Real {
         let held = product(self.speed.lo, t.min(self.hold));
         if t <= self.hold {
             return held.lo;
@@ -101,7 +102,8 @@ impl BrakingPath {
         (held + braked_length(self.slowest, self.stops[0], u, self.accel, self.half_accel, self.speed_min)).lo.max(0.0)
     }
 
-    fn length_upper(&self, t: Real) -> Real {
+    /// An upper bound of the path length at time `t` of every speed of the box.
+    pub(crate) fn length_upper(&self, t: Real) -> Real {
         let held = product(self.speed.hi, t.min(self.hold));
         if t <= self.hold {
             return held.hi;

@@ -12,9 +12,19 @@ pub fn contact_distance(radius_a: Real, radius_b: Real, margin: Real) -> Real {
     ((radius_a + radius_b).next_up() + margin).next_up()
 }
 
+/// `radius_a + radius_b + margin`, rounded down (at least 0): never above the exact sum, so
+/// centres proved closer than it are proved in contact (`inclusion::certain_collision`).
+///
+/// Derivation: as [`contact_distance`], each addition stepped down by one ulp (`next_down`)
+/// is at most the exact sum of its operands, and the second adds the exact margin to a
+/// value at most the exact `radius_a + radius_b`.
+pub fn contact_distance_lower(radius_a: Real, radius_b: Real, margin: Real) -> Real {
+    ((radius_a + radius_b).next_down() + margin).next_down().max(0.0)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::contact_distance;
+    use super::{contact_distance, contact_distance_lower};
     use crate::real::Real;
 
     /// Knuth's error-free sum: `x + y = s + e` exactly.
@@ -29,6 +39,12 @@ mod tests {
     fn covers(x: Real, y: Real, up: Real) -> bool {
         let (s, e) = two_sum(x, y);
         up >= s && up - s >= e
+    }
+
+    /// `down` is at most the exact `x + y`.
+    fn below(x: Real, y: Real, down: Real) -> bool {
+        let (s, e) = two_sum(x, y);
+        down <= s && s - down >= -e
     }
 
     #[test]
@@ -49,6 +65,11 @@ mod tests {
                     let d = contact_distance(a, b, m);
                     assert!(covers(first, m, d), "{a} + {b} + {m}");
                     assert!(d > a + b + m);
+                    let first = (a + b).next_down();
+                    assert!(below(a, b, first), "{a} + {b}");
+                    let l = contact_distance_lower(a, b, m);
+                    assert!(l == 0.0 || below(first, m, l), "{a} + {b} + {m}");
+                    assert!(l < d);
                 }
             }
         }

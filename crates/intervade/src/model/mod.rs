@@ -17,7 +17,7 @@ pub use command::{Command, MAX_YAW};
 pub(crate) use command_box::direction_from;
 pub(crate) use command_box::validate_interval;
 pub use command_box::{direction_enclosure, CommandBox, DIMS};
-pub use contact::contact_distance;
+pub use contact::{contact_distance, contact_distance_lower};
 pub use limits::Limits;
 pub use sector::Sector;
 pub use state::{Agent, AgentState};
