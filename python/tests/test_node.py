@@ -64,7 +64,7 @@ def test_late_lost_and_offset_messages_never_break_a_proof(latency: float, loss:
 
 
 def test_a_robot_that_lies_about_its_command_is_caught_by_the_accounting() -> None:
-    # Robot 0 announces the command it decided but flies straight to its antipode: through
+    # Robot 0 says it stays parked at its start but flies straight to its antipode: through
     # the crowd, where the others' proofs took it at its word.
     out, _ = run_virtual(Swap(), FleetRun(liar=0, time_limit=40.0))
     print(f"liar: {out}")

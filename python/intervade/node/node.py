@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Optional
 
-from intervade import Command, Measured, Robot
+from intervade import Command, Measured, Message, Robot
 
 from .body import Body, KinematicBody
 from .codec import decode, encode
@@ -51,6 +51,8 @@ class RobotNode:
         self._log = NodeLog(robot.id, robot.radius, robot.goal, settings)
         yaw = Command.toward(start, robot.goal, 1.0, 1.0).yaw
         self.body: Body = body if body is not None else KinematicBody(t0, start, yaw)
+        # Its state at the start: what a lying node claims.
+        self._start = (tuple(start), yaw)
 
     def clock(self, t: float) -> float:
         """Its clock at true time `t`."""
@@ -89,6 +91,8 @@ class RobotNode:
             own, self.inbox.messages(), now=now, clock_offset=self.settings.clock_offset
         )
         applied = self._straight_to_goal(t) if self.settings.lie else decision.command
+        if self.settings.lie:
+            message = self._parked(now, message)
         self.body.apply(t, applied)
         self.link.send(encode(message))
         if self._log.reached_at is None and norm(sub(self.body.position_at(t), self._log.goal)) <= self.settings.tolerance:
@@ -127,6 +131,14 @@ class RobotNode:
         # The slack covers the rounding of the measurement's arithmetic.
         box = [(x - b - 1e-9 * (1.0 + abs(x)), x + b + 1e-9 * (1.0 + abs(x))) for x in c]
         return Measured(self.clock(t), box, truth.speed, truth.yaw, truth.pitch)
+
+    def _parked(self, now: float, message: Message) -> Message:
+        """`message` as a lying node sends it: parked at its start, stamped now, a stop."""
+        position, yaw = self._start
+        d = message.to_dict()
+        d["state"] = self.robot.announce(Measured.exact(now, position, 0.0, yaw, 0.0)).to_dict()["state"]
+        d["command"] = {"speed": 0.0, "yaw": yaw, "pitch": 0.0}
+        return Message.from_dict(d)
 
     def _straight_to_goal(self, t: float) -> Command:
         return Command.toward(self.body.position_at(t), self._log.goal, self.robot.limits.speed_max, self.robot.config.dt)

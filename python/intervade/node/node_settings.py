@@ -16,7 +16,8 @@ class NodeSettings:
     pair stays within `clock_offset` when each is within ±clock_offset/2);
     `position_noise`: half-width (m) of the box its position is measured in;
     `tolerance`: distance to the goal (m) at which it counts as home; `lie`: the negative
-    control (it sends the command it decided but drives straight to its goal at top speed);
+    control (it says it stays parked where it started, its messages carrying that state and a
+    stop, but drives straight to its goal at top speed);
     `seed`: of its measurement noise."""
 
     clock_offset: float
