@@ -173,11 +173,16 @@ def test_the_program_names_the_bad_flag(flags: List[str], error: str, tmp_path: 
 
 @pytest.fixture(scope="module")
 def rust_node() -> Path:
-    """The Rust `intervade-node` binary, built (or found fresh) by cargo."""
-    cargo = shutil.which("cargo")
-    assert cargo, "cargo is needed to build the Rust intervade-node (the fleet's other half)"
-    subprocess.run([cargo, "build", "--release", "-q", "-p", "intervade-node", "--bin", "intervade-node"], cwd=ROOT, check=True)
-    return ROOT / "target" / "release" / "intervade-node"
+    """The Rust `intervade-node` binary: the one `cargo test --workspace --release` built
+    (scripts/test.sh runs it first), else built here. A build of this package alone
+    unifies the workspace's features differently and would compile Zenoh again."""
+    binary = ROOT / "target" / "release" / "intervade-node"
+    if not binary.exists():
+        cargo = shutil.which("cargo")
+        assert cargo, "cargo is needed to build the Rust intervade-node (the fleet's other half)"
+        subprocess.run([cargo, "build", "--release", "-q", "-p", "intervade-node", "--bin", "intervade-node"], cwd=ROOT,
+                       check=True)
+    return binary
 
 
 def shape(x: object, at: str = "") -> set:
