@@ -42,14 +42,18 @@ def main() -> None:
     p.add_argument("--loss", type=float, default=0.0)
     p.add_argument("--clock-offset", type=float, default=0.02)
     p.add_argument("--actuation-delay", type=float, default=0.05)
+    p.add_argument("--liar", type=int, default=None, help="this robot lies about its command (the negative control)")
     p.add_argument("--time-limit", type=float, default=150.0)
+    p.add_argument("--nice", type=int, default=0,
+                   help="niceness of the whole fleet (below 0, root only: each real robot has its own processor, "
+                        "and other work on this machine should not starve them)")
     p.add_argument("--out", type=Path, default=None)
     a = p.parse_args()
     out = a.out or Path(tempfile.mkdtemp(prefix="intervade-ros-fleet-"))
     out.mkdir(parents=True, exist_ok=True)
     swap = Swap(robots=a.robots, sphere_radius=a.sphere_radius)
     faults = {"latency": a.latency, "jitter": a.latency / 4, "loss": a.loss}
-    run = {"clock_offset": a.clock_offset, "faults": faults, "time_limit": a.time_limit}
+    run = {"clock_offset": a.clock_offset, "faults": faults, "time_limit": a.time_limit, "liar": a.liar}
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(out / "ros"),
                ROS_PACKAGE_PATH=f"{ROOT / 'ros'}:/usr/share",
@@ -58,9 +62,9 @@ def main() -> None:
                                stderr=subprocess.STDOUT, start_new_session=True)
     try:
         launch = subprocess.run(
-            ["roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={a.robots}",
+            ["nice", "-n", str(a.nice), "roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={a.robots}",
              f"swap:={json.dumps({'robots': a.robots, 'sphere_radius': a.sphere_radius})}", f"run:={json.dumps(run)}", f"out:={out}",
-             f"python:={sys.executable}", f"time_limit:={a.time_limit}", f"actuation_delay:={a.actuation_delay}",
+             f"python:={os.environ.get('FLEET_NODE_PYTHON', sys.executable)}", f"time_limit:={a.time_limit}", f"actuation_delay:={a.actuation_delay}",
              "markers:=false"],
             env=env, capture_output=True, text=True, timeout=a.time_limit + 120)
     finally:
@@ -69,17 +73,20 @@ def main() -> None:
     if launch.returncode != 0:
         sys.exit(f"ros-fleet: roslaunch failed:\n{launch.stdout[-2000:]}{launch.stderr[-2000:]}")
     world = json.loads((out / "world.json").read_text())
-    logs, late = [], 0.0
+    logs, late, lost = [], 0.0, 0
     for i in range(a.robots):
         log = NodeLog.from_dict(json.loads((out / f"robot-{i}.json").read_text()))
         truth = [Segment.from_dict(s) for s in world["robots"][i]["path"]]
         decided = [d.time for d in log.decisions if d.time < world["end"] - a.actuation_delay]
-        late = max([late] + [b - d for d, b in zip(decided, [s.time for s in truth[1:]])])
+        taken = [s.time for s in truth[1:]]
+        # A twist that never reached the world breaks the premise (and the pairing below).
+        lost += max(0, len(decided) - len(taken))
+        late = max([late] + [b - d for d, b in zip(decided, taken)])
         log.path = truth
         logs.append(log)
     outcome = account(logs, 0.0, world["end"], swap.horizon)
     report = {"transport": "ros1", "robots": a.robots, "run": run, "outcome": dataclasses.asdict(outcome),
-              "latest_twist_s": late, "actuation_bound_s": a.actuation_delay, "all_home": world["all_home"]}
+              "latest_twist_s": late, "twists_lost": lost, "actuation_bound_s": a.actuation_delay, "all_home": world["all_home"]}
     (out / "outcome.json").write_text(json.dumps(report, indent=2))
     print(json.dumps(report, indent=2))
 

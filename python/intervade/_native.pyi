@@ -1111,7 +1111,8 @@ class Message:
     """One robot's message to its neighbours (`intervade_swarm::Message`): sender id, its
     priority for the decision at `state.time`, radius, limits, measured state, the command
     it took (None before it decided) and its continuation. `to_dict()` and
-    `Message.from_dict()` carry it over any middleware (JSON-compatible values only).
+    `Message.from_dict()` carry it over any middleware (JSON-compatible values only);
+    `to_json()` and `Message.from_json()` are the wire format of the robot nodes.
     """
 
     @staticmethod
@@ -1119,6 +1120,14 @@ class Message:
         """The message of a dict from `to_dict()` (validated)."""
     def to_dict(self) -> Dict[str, Any]:
         """Every field as a dict of JSON-compatible values (the serde form)."""
+    @staticmethod
+    def from_json(payload: Union[bytes, str]) -> "Message":
+        """The message of its JSON (bytes or str: the wire format of `crates/intervade-node`'s
+        codec), validated; errors name the field. A twentieth of `from_dict(json.loads(..))`'s
+        time, which a node pays for every message it hears.
+        """
+    def to_json(self) -> bytes:
+        """Its JSON as bytes (compact; byte for byte what `crates/intervade-node`'s codec sends)."""
     @property
     def id(self) -> int:
         """The sender's id."""

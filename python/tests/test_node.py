@@ -95,8 +95,14 @@ def test_the_inbox_keeps_the_newest_stamp_whatever_the_order_of_arrival() -> Non
 def test_a_message_goes_through_the_wire_unchanged_and_garbage_is_counted() -> None:
     m = announce(3, 2.0)
     assert decode(encode(m)) == m
-    with pytest.raises(NodeError, match="^payload: .*priority"):
+    # The payload is the serde form, compact (what the Rust codec sends).
+    assert json.loads(encode(m)) == m.to_dict() and b" " not in encode(m)
+    with pytest.raises(NodeError, match="^payload: message: .*priority"):
         decode(json.dumps({k: v for k, v in m.to_dict().items() if k != "priority"}).encode())
+    with pytest.raises(NodeError, match="^payload: message: "):
+        decode(encode(m) + b" {}")
+    with pytest.raises(NodeError, match="radius"):
+        decode(encode(m).replace(b'"radius":0.4', b'"radius":-0.4'))
     # A node counts what does not decode and goes on.
     bus = MemoryBus()
     swap = Swap(robots=2)
@@ -120,6 +126,23 @@ def test_a_node_stays_at_rest_until_it_has_heard_from_everyone() -> None:
     other.send(encode(announce(2, 0.1)))
     record = node.decide(0.25)
     assert record is not None and record.proved_free and node.body.path[-1].velocity != (0.0, 0.0, 0.0)
+
+
+def test_a_decision_that_expired_while_it_was_made_is_neither_applied_nor_sent() -> None:
+    # The ROS robot's deadline (ros/intervade_ros/scripts/robot_node): a command that could not
+    # reach the body within its actuation bound is dropped, and the next try goes through.
+    bus = MemoryBus()
+    swap = Swap(robots=2)
+    settings, _ = FleetRun().node(swap, 0)
+    node = RobotNode(swap.robot(0), 2, swap.start(0), 0.0, Faulty(bus.join(), Faults(), 1), settings)
+    other = bus.join()
+    other.send(encode(announce(1, 0.0)))
+    asked = []
+    assert node.decide(0.125, expired=lambda: not asked.append(True)) is None and asked == [True]
+    assert len(node.body.path) == 1 and other.receive(0.125) == [] and node.log().decisions == []
+    record = node.decide(0.13, expired=lambda: False)
+    assert record is not None and record.time == 0.13 and len(node.body.path) == 2
+    assert [decode(p).command for p in other.receive(0.13)] == [iv.Command(*record.command)]
 
 
 def test_faults_delay_reorder_and_lose_messages() -> None:

@@ -143,7 +143,8 @@ pub fn widened(p: intervade::Vec3, bound: f64) -> IBox3 {
 /// One robot's message to its neighbours (`intervade_swarm::Message`): sender id, its
 /// priority for the decision at `state.time`, radius, limits, measured state, the command
 /// it took (None before it decided) and its continuation. `to_dict()` and
-/// `Message.from_dict()` carry it over any middleware (JSON-compatible values only).
+/// `Message.from_dict()` carry it over any middleware (JSON-compatible values only);
+/// `to_json()` and `Message.from_json()` are the wire format of the robot nodes.
 #[pyclass(name = "Message", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyMessage(pub Message);
@@ -164,6 +165,32 @@ impl PyMessage {
     /// Every field as a dict of JSON-compatible values (the serde form).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         to_py(py, &serde_json::to_value(self.0).unwrap_or_default())
+    }
+
+    /// The message of its JSON (bytes or str: the wire format of `crates/intervade-node`'s
+    /// codec), validated; errors name the field. A twentieth of `from_dict(json.loads(..))`'s
+    /// time, which a node pays for every message it hears.
+    #[staticmethod]
+    fn from_json(payload: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let bytes: Vec<u8> = match payload.extract::<String>() {
+            Ok(text) => text.into_bytes(),
+            Err(_) => payload.extract().map_err(|_| crate::errors::wrong_type("message", "bytes or str", payload))?,
+        };
+        let mut json = serde_json::Deserializer::from_slice(&bytes);
+        let m: Message = serde_path_to_error::deserialize(&mut json).map_err(|e| {
+            let path = e.path().to_string();
+            let field = if path == "." { "message".to_string() } else { format!("message.{path}") };
+            crate::errors::invalid(&field, &e.into_inner().to_string())
+        })?;
+        json.end().map_err(|e| crate::errors::invalid("message", &e.to_string()))?;
+        m.validate("message").map_err(swarm_err)?;
+        Ok(Self(m))
+    }
+
+    /// Its JSON as bytes (compact; byte for byte what `crates/intervade-node`'s codec sends).
+    fn to_json<'py>(&self, py: Python<'py>) -> Bound<'py, pyo3::types::PyBytes> {
+        let bytes = serde_json::to_vec(&self.0).unwrap_or_else(|e| unreachable!("a message always serialises: {e}"));
+        pyo3::types::PyBytes::new(py, &bytes)
     }
 
     /// The sender's id.

@@ -4,7 +4,6 @@ same as `crates/intervade-node/src/codec.rs`), so that Rust and Python nodes sha
 from __future__ import annotations
 
 import functools
-import json
 
 from intervade import IntervadeError, Message
 
@@ -12,8 +11,8 @@ from .errors import NodeError
 
 
 def encode(m: Message) -> bytes:
-    """The payload of `m` (compact JSON)."""
-    return json.dumps(m.to_dict(), separators=(",", ":")).encode()
+    """The payload of `m` (compact JSON, byte for byte the Rust codec's)."""
+    return m.to_json()
 
 
 def decode(payload: bytes) -> Message:
@@ -23,10 +22,10 @@ def decode(payload: bytes) -> Message:
 
 # Decoding is a pure function of the payload and a `Message` is immutable: in one process
 # (the virtual fleet) every node receives the same payload and it is parsed once, not once
-# per receiver (JSON and `Message.from_dict` take most of a Python node's time).
+# per receiver (parsing takes most of a Python node's time).
 @functools.lru_cache(maxsize=4096)
 def _decode(payload: bytes) -> Message:
     try:
-        return Message.from_dict(json.loads(payload))
-    except (ValueError, TypeError, KeyError, IntervadeError) as e:
+        return Message.from_json(payload)
+    except (ValueError, TypeError, IntervadeError) as e:
         raise NodeError("payload", e) from e

@@ -8,7 +8,7 @@ when to decide (a real-time loop, or a test's virtual time)."""
 from __future__ import annotations
 
 import dataclasses
-from typing import Optional
+from typing import Callable, Optional
 
 from intervade import Command, Measured, Message, Robot
 
@@ -77,10 +77,13 @@ class RobotNode:
         """Whether it has heard from every other robot of the fleet (the hand-shake is over)."""
         return len(self.inbox) + 1 >= self.fleet
 
-    def decide(self, t: float) -> Optional[DecisionRecord]:
+    def decide(self, t: float, expired: Optional[Callable[[], bool]] = None) -> Optional[DecisionRecord]:
         """Decides at true time `t` (its clock's reading then), applies the command, sends its
         message. Before the hand-shake is over it only announces itself, at rest: a robot that
-        has not heard from everyone does not move, so nobody it could meet is unknown to it."""
+        has not heard from everyone does not move, so nobody it could meet is unknown to it.
+        With `expired`, a decision for which it says True once computed is dropped (nothing
+        applied or sent, None returned): a body whose command must reach it within a bound
+        of `t` (a ROS robot's actuation delay) is not given a late one."""
         self.hear(t)
         if not self.is_ready():
             self.announce(t)
@@ -90,6 +93,8 @@ class RobotNode:
         decision, message = self.robot.decide_asynchronous(
             own, self.inbox.messages(), now=now, clock_offset=self.settings.clock_offset
         )
+        if expired is not None and expired():
+            return None
         applied = self._straight_to_goal(t) if self.settings.lie else decision.command
         if self.settings.lie:
             message = self._parked(now, message)

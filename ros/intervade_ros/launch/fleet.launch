@@ -18,7 +18,12 @@
   <arg name="markers" default="true"/>
   <!-- Bound (s) on the delay from a robot's decision to its twist reaching the body. -->
   <arg name="actuation_delay" default="0.05"/>
-  <node pkg="intervade_ros" type="world_node" name="world" required="true" output="log" launch-prefix="$(arg python)">
+  <!-- The world stands for physics, which does not wait for the robots' processors: on one
+       machine it runs at a higher priority (niceness below 0: root only; otherwise `nice`
+       warns and it runs at the default), so that a loaded CPU delays the robots' decisions
+       (which the protocol covers: their messages age) and not the bodies' motion. -->
+  <arg name="world_nice" default="-10"/>
+  <node pkg="intervade_ros" type="world_node" name="world" required="true" output="log" launch-prefix="nice -n $(arg world_nice) $(arg python)">
     <param name="swap" type="str" value="$(arg swap)"/>
     <param name="out" value="$(arg out)"/>
     <param name="time_limit" value="$(arg time_limit)"/>

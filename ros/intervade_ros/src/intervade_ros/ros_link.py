@@ -19,7 +19,7 @@ class RosLink:
         self._lock = threading.Lock()
         self._queue: Deque[bytes] = collections.deque()
         self._publisher = rospy.Publisher(topic, String, queue_size=100)
-        self._subscriber = rospy.Subscriber(topic, String, self._heard, queue_size=1000)
+        self._subscriber = rospy.Subscriber(topic, String, self._heard, queue_size=1000, tcp_nodelay=True)
 
     def _heard(self, msg: String) -> None:
         with self._lock:
