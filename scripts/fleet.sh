@@ -17,16 +17,13 @@ mkdir -p "$out"
 for transport in $transports; do
     if [ "$transport" = ros ]; then
         python=${FLEET_PYTHON:-.venv/bin/python}
-        # The fleet above other work on the machine (root only; 0 otherwise).
-        ros_nice=0
-        [ "$(id -u)" = 0 ] && ros_nice=-5
         for latency in 0 0.05 0.2; do
             for loss in 0 0.1 0.3; do
                 "$python" scripts/ros-fleet.py --latency "$latency" --loss "$loss" --clock-offset 0.02 \
-                    --nice "$ros_nice" --out "$out/ros-$latency-$loss" >/dev/null
+                    --out "$out/ros-$latency-$loss" >/dev/null
             done
         done
-        "$python" scripts/ros-fleet.py --liar 0 --clock-offset 0 --time-limit 60 --nice "$ros_nice" \
+        "$python" scripts/ros-fleet.py --liar 0 --clock-offset 0 --time-limit 60 \
             --out "$out/ros-liar" >/dev/null
         continue
     fi

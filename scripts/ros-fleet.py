@@ -44,16 +44,21 @@ def main() -> None:
     p.add_argument("--actuation-delay", type=float, default=0.05)
     p.add_argument("--liar", type=int, default=None, help="this robot lies about its command (the negative control)")
     p.add_argument("--time-limit", type=float, default=150.0)
-    p.add_argument("--nice", type=int, default=0,
-                   help="niceness of the whole fleet (below 0, root only: each real robot has its own processor, "
-                        "and other work on this machine should not starve them)")
+    p.add_argument("--no-realtime", dest="realtime", action="store_false",
+                   help="do not run the fleet at real-time priority (root only; on by default for root)")
     p.add_argument("--out", type=Path, default=None)
     a = p.parse_args()
-    out = a.out or Path(tempfile.mkdtemp(prefix="intervade-ros-fleet-"))
+    # Absolute: the nodes run in their own working directory.
+    out = (a.out or Path(tempfile.mkdtemp(prefix="intervade-ros-fleet-"))).resolve()
     out.mkdir(parents=True, exist_ok=True)
     swap = Swap(robots=a.robots, sphere_radius=a.sphere_radius)
     faults = {"latency": a.latency, "jitter": a.latency / 4, "loss": a.loss}
     run = {"clock_offset": a.clock_offset, "faults": faults, "time_limit": a.time_limit, "liar": a.liar}
+    # Each real robot has its own processor; 30 on 2 shared cores do not. Round-robin real-time
+    # priority (the world above the robots) keeps other work on the machine from starving
+    # them, so that the actuation bound holds (the world reports when each twist arrived).
+    rt = a.realtime and os.geteuid() == 0
+    realtime, world_prefix = (["chrt", "--rr", "1"], ["world_prefix:=chrt --rr 2"]) if rt else ([], [])
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(out / "ros"),
                ROS_PACKAGE_PATH=f"{ROOT / 'ros'}:/usr/share",
@@ -62,10 +67,10 @@ def main() -> None:
                                stderr=subprocess.STDOUT, start_new_session=True)
     try:
         launch = subprocess.run(
-            ["nice", "-n", str(a.nice), "roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={a.robots}",
+            [*realtime, "roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={a.robots}",
              f"swap:={json.dumps({'robots': a.robots, 'sphere_radius': a.sphere_radius})}", f"run:={json.dumps(run)}", f"out:={out}",
-             f"python:={os.environ.get('FLEET_NODE_PYTHON', sys.executable)}", f"time_limit:={a.time_limit}", f"actuation_delay:={a.actuation_delay}",
-             "markers:=false"],
+             f"python:={sys.executable}", f"time_limit:={a.time_limit}", f"actuation_delay:={a.actuation_delay}",
+             "markers:=false", *world_prefix],
             env=env, capture_output=True, text=True, timeout=a.time_limit + 120)
     finally:
         os.killpg(roscore.pid, signal.SIGINT)
@@ -85,7 +90,7 @@ def main() -> None:
         log.path = truth
         logs.append(log)
     outcome = account(logs, 0.0, world["end"], swap.horizon)
-    report = {"transport": "ros1", "robots": a.robots, "run": run, "outcome": dataclasses.asdict(outcome),
+    report = {"transport": "ros1", "robots": a.robots, "run": run, "realtime": rt, "outcome": dataclasses.asdict(outcome),
               "latest_twist_s": late, "twists_lost": lost, "actuation_bound_s": a.actuation_delay, "all_home": world["all_home"]}
     (out / "outcome.json").write_text(json.dumps(report, indent=2))
     print(json.dumps(report, indent=2))

@@ -133,13 +133,16 @@ def test_a_ros_fleet_swaps_without_a_violation(tmp_path: Path) -> None:
     )
     roscore = subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
                                start_new_session=True)
+    # As scripts/ros-fleet.py: as root, the fleet at real-time priority (the world above the
+    # robots), so that other work on a shared machine does not break the actuation bound.
+    realtime, world_prefix = (["chrt", "--rr", "1"], ["world_prefix:=chrt --rr 2"]) if os.geteuid() == 0 else ([], [])
     started = time.time()
     try:
         launch = subprocess.run(
-            ["roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={robots}",
+            [*realtime, "roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={robots}",
              f"swap:={json.dumps({'robots': robots, 'sphere_radius': swap.sphere_radius})}", f"run:={json.dumps(run)}",
              f"out:={out}", f"bag:={bag}", f"python:={sys.executable}", "time_limit:=60",
-             f"actuation_delay:={actuation_delay}"],
+             f"actuation_delay:={actuation_delay}", *world_prefix],
             env=env, capture_output=True, text=True, timeout=180,
         )
     finally:

@@ -21,9 +21,10 @@
   <!-- The world stands for physics, which does not wait for the robots' processors: on one
        machine it runs at a higher priority (niceness below 0: root only; otherwise `nice`
        warns and it runs at the default), so that a loaded CPU delays the robots' decisions
-       (which the protocol covers: their messages age) and not the bodies' motion. -->
-  <arg name="world_nice" default="-10"/>
-  <node pkg="intervade_ros" type="world_node" name="world" required="true" output="log" launch-prefix="nice -n $(arg world_nice) $(arg python)">
+       (which the protocol covers: their messages age) and not the bodies' motion. With the
+       fleet at real-time priority (scripts/ros-fleet.py), `chrt -r 2` puts it above them. -->
+  <arg name="world_prefix" default="nice -n -10"/>
+  <node pkg="intervade_ros" type="world_node" name="world" required="true" output="log" launch-prefix="$(arg world_prefix) $(arg python)">
     <param name="swap" type="str" value="$(arg swap)"/>
     <param name="out" value="$(arg out)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
