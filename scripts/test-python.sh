@@ -30,7 +30,9 @@ py="$venv/bin/python"
 export PATH="$(cd "$venv" && pwd)/bin:$PATH"
 "$py" -m pip install -q --upgrade pip
 # eclipse-zenoh: the Python robot node's transport, the same zenoh release as the Rust nodes'.
-"$py" -m pip install -q "maturin==1.16.0" numpy pytest hypothesis matplotlib "eclipse-zenoh==1.10.2"
+# mujoco: the physics world (intervade.physics; 3.3.7 is the version measured, 4.x does not
+# install here).
+"$py" -m pip install -q "maturin==1.16.0" numpy pytest hypothesis matplotlib "eclipse-zenoh==1.10.2" "mujoco==3.3.7"
 # The package itself, built from source with the maturin just installed, for baseline
 # x86-64: no `-C target-cpu` / `-C target-feature` from the environment (the oracle tests'
 # `-C target-cpu=haswell` in scripts/test.sh is given to their command alone).
