@@ -58,6 +58,8 @@ def main() -> None:
     # priority (the world above the robots) keeps other work on the machine from starving
     # them, so that the actuation bound holds (the world reports when each twist arrived).
     rt = a.realtime and os.geteuid() == 0
+    # --sigint-timeout: 30 robots closing 30 connections each take longer to stop than the
+    # default 15 s, after which roslaunch kills a node before it has written its log.
     realtime, world_prefix = (["chrt", "--rr", "1"], ["world_prefix:=chrt --rr 2"]) if rt else ([], [])
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1", ROS_HOME=str(out / "ros"),
@@ -67,7 +69,7 @@ def main() -> None:
                                stderr=subprocess.STDOUT, start_new_session=True)
     try:
         launch = subprocess.run(
-            [*realtime, "roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={a.robots}",
+            [*realtime, "roslaunch", "--wait", "--sigint-timeout=60", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={a.robots}",
              f"swap:={json.dumps({'robots': a.robots, 'sphere_radius': a.sphere_radius})}", f"run:={json.dumps(run)}", f"out:={out}",
              f"python:={sys.executable}", f"time_limit:={a.time_limit}", f"actuation_delay:={a.actuation_delay}",
              "markers:=false", *world_prefix],

@@ -139,7 +139,7 @@ def test_a_ros_fleet_swaps_without_a_violation(tmp_path: Path) -> None:
     started = time.time()
     try:
         launch = subprocess.run(
-            [*realtime, "roslaunch", "--wait", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={robots}",
+            [*realtime, "roslaunch", "--wait", "--sigint-timeout=60", str(PACKAGE / "launch" / "fleet.launch"), f"robots:={robots}",
              f"swap:={json.dumps({'robots': robots, 'sphere_radius': swap.sphere_radius})}", f"run:={json.dumps(run)}",
              f"out:={out}", f"bag:={bag}", f"python:={sys.executable}", "time_limit:=60",
              f"actuation_delay:={actuation_delay}", *world_prefix],
