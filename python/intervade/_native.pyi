@@ -312,12 +312,14 @@ class Secondary:
         shared: Optional[Command] = None,
         *,
         brakes_after: bool = False,
+        execution: Optional[Dict[str, float]] = None,
     ) -> "Secondary":
         """A cooperative neighbour: a random mover that may have shared the command it chose
         for this step (`shared`); it is then predictable over the first step, and random
         after it, or with `brakes_after=True` braking after it (heading held, speed down by
         accel_max·dt a step to speed_min: the protocol's contingency when every agent decides
-        with `continuation="brake"`; no effect without `shared`).
+        with `continuation="brake"`; no effect without `shared`). `execution`: its declared
+        execution error, a dict like `Config`'s (None: exact).
         """
     @property
     def kind(self) -> str:
@@ -344,7 +346,9 @@ class Config:
     "brake": heading held, speed down by accel_max·dt a step to speed_min), `margin` (m)
     added to the radii, `time_slices` per inclusion test, candidate `grid` per dimension,
     `refine` (bisect: test a candidate inside collision boxes on its own against those
-    secondaries; False: the free set is U minus the boxes, fewer tests).
+    secondaries; False: the free set is U minus the boxes, fewer tests), `execution` (the
+    declared execution error, a dict of `delay`, `speed`, `heading`, `position`,
+    `position_rate`, each absent key 0; None: exact execution).
     """
 
     def __init__(
@@ -363,6 +367,7 @@ class Config:
         time_slices: int = 16,
         grid: int = 5,
         refine: bool = True,
+        execution: Optional[Dict[str, float]] = None,
     ) -> None: ...
     @property
     def method(self) -> str:
@@ -403,6 +408,9 @@ class Config:
     @property
     def refine(self) -> bool:
         """Bisect: whether candidates inside collision boxes are tested on their own."""
+    @property
+    def execution(self) -> Dict[str, float]:
+        """The declared execution error, as a dict."""
     def to_dict(self) -> Dict[str, Any]:
         """The settings as keyword arguments of `Config`."""
     def replace(self, **changes: Any) -> "Config":
@@ -613,7 +621,9 @@ class SimConfig:
     "potential-field", "straight"), strategy, seed, max_rounds, max_neighbours,
     goal_tolerance, record_trajectories, and the tables interval={steps, eps, max_boxes,
     grid, fallback, time_slices}, potential={range, gain}, noise={position, velocity,
-    delay_steps} as dicts (missing keys keep their defaults). Unknown names are rejected.
+    delay_steps}, actual_execution={speed, heading} (the error the simulator applies to the
+    controlled agents' commands) as dicts (missing keys keep their defaults). Unknown names
+    are rejected.
     """
 
     def __init__(self, **fields: Any) -> None: ...
@@ -1018,7 +1028,7 @@ class SwarmConfig:
     "orca", "potential-field", "straight"), strategy, seed, max_rounds, undecided ("yield",
     "random"), max_neighbours, sensing_range, and the tables interval={steps, eps,
     max_boxes, grid, fallback, time_slices, buffer, refine, anticipation, preference,
-    continuation}, potential={range, gain}, orca={time_horizon, max_neighbours,
+    continuation, execution={delay, speed, heading, position, position_rate}}, potential={range, gain}, orca={time_horizon, max_neighbours,
     perturbation} as dicts (missing keys keep their defaults). Unknown names are rejected.
     """
 
@@ -1110,9 +1120,9 @@ class Measured:
 class Message:
     """One robot's message to its neighbours (`intervade_swarm::Message`): sender id, its
     priority for the decision at `state.time`, radius, limits, measured state, the command
-    it took (None before it decided) and its continuation. `to_dict()` and
-    `Message.from_dict()` carry it over any middleware (JSON-compatible values only);
-    `to_json()` and `Message.from_json()` are the wire format of the robot nodes.
+    it took (None before it decided), its continuation and its declared execution error.
+    `to_dict()` and `Message.from_dict()` carry it over any middleware (JSON-compatible values
+    only); `to_json()` and `Message.from_json()` are the wire format of the robot nodes.
     """
 
     @staticmethod
@@ -1149,6 +1159,11 @@ class Message:
     @property
     def continuation(self) -> str:
         """What it does after that step: "hold" or "brake"."""
+    @property
+    def execution(self) -> Dict[str, float]:
+        """Its declared execution error, a dict (`delay`, `speed`, `heading`, `position`,
+        `position_rate`; all 0 when absent from the dict it was read from).
+        """
     def __eq__(self, other: object) -> bool: ...
 
 class Against:

@@ -85,6 +85,20 @@ def announce(id: int, stamp: float) -> iv.Message:
     return Swap(robots=4).robot(id).announce(iv.Measured.exact(stamp, (float(id), 0.0, 0.0)))
 
 
+def test_the_execution_error_goes_through_the_wire_and_its_absence_reads_as_zero() -> None:
+    """The twin of crates/intervade-node/tests/codec.rs."""
+    bound = {"delay": 0.05, "speed": 0.2, "heading": 0.1, "position": 0.03, "position_rate": 0.1}
+    robot = iv.Robot(3, 0.5, iv.Limits.holonomic(2.0, 0.125), goal=(5.0, 0.0, 0.0),
+                     config=iv.SwarmConfig(interval={"execution": bound}))
+    m = robot.announce(iv.Measured.exact(2.0, (0.0, 0.0, 0.0)))
+    assert decode(encode(m)) == m and decode(encode(m)).execution == bound
+    exact = announce(3, 2.0)
+    assert b"execution" not in encode(exact)
+    assert decode(encode(exact)).execution == dict.fromkeys(bound, 0.0)
+    with pytest.raises(NodeError, match="execution.delay"):
+        decode(json.dumps({**m.to_dict(), "execution": {**bound, "delay": -1.0}}).encode())
+
+
 def test_the_inbox_keeps_the_newest_stamp_whatever_the_order_of_arrival() -> None:
     inbox = Inbox()
     for m in [announce(2, 1.0), announce(1, 0.5), announce(2, 0.75), announce(1, 0.25)]:

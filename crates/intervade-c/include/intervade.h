@@ -726,6 +726,33 @@ typedef struct intervade_command {
 } intervade_command;
 
 /**
+ * A robot's declared execution error (`docs/guarantee.md`, "Execution error"): every bound
+ * `>= 0`, all 0 (the default) for exact execution.
+ */
+typedef struct intervade_execution_error {
+  /**
+   * A command reaches the body up to this late (s); until then it keeps its velocity.
+   */
+  double delay;
+  /**
+   * |actual − commanded speed| at every instant (m/s).
+   */
+  double speed;
+  /**
+   * Actual yaw and pitch each within ± this of the commanded ones (rad).
+   */
+  double heading;
+  /**
+   * Tracking tube (m): an extra deviation of length at most `position + position_rate·t`.
+   */
+  double position;
+  /**
+   * Growth of the tracking tube (m/s).
+   */
+  double position_rate;
+} intervade_execution_error;
+
+/**
  * Settings of a decision. Start from `intervade_config_default`.
  */
 typedef struct intervade_config {
@@ -787,6 +814,10 @@ typedef struct intervade_config {
    * value is `INTERVADE_STATUS_INVALID_ARGUMENT` on `config.refine`.)
    */
   uint32_t refine;
+  /**
+   * The primary's declared execution error (all 0 by default: exact execution).
+   */
+  struct intervade_execution_error execution;
 } intervade_config;
 
 /**
@@ -1181,6 +1212,10 @@ typedef struct intervade_swarm_interval_params {
    * step (with brake, cooperative neighbours are taken to brake after theirs too).
    */
   int32_t continuation;
+  /**
+   * The execution error every robot declares (all 0: exact execution).
+   */
+  struct intervade_execution_error execution;
 } intervade_swarm_interval_params;
 
 /**
@@ -1387,6 +1422,10 @@ typedef struct intervade_message {
    * An `intervade_continuation` value: what it does after that step.
    */
   int32_t continuation;
+  /**
+   * Its declared execution error (all 0: it executes its commands exactly).
+   */
+  struct intervade_execution_error execution;
 } intervade_message;
 
 /**

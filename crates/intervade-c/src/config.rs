@@ -2,6 +2,7 @@
 
 use crate::error::{intervade_error, Failure};
 use crate::limits::INTERVADE_MAX_BOXES;
+use crate::model::intervade_execution_error;
 use crate::status::intervade_status;
 use intervade_core::decide::MAX_STEPS_PER_DIM;
 use intervade_core::inclusion::{TimeBisection, MAX_SLICES};
@@ -96,6 +97,8 @@ pub struct intervade_config {
     /// `docs/embedded.md` without the refinement term. (An integer, not a `bool`: any other
     /// value is `INTERVADE_STATUS_INVALID_ARGUMENT` on `config.refine`.)
     pub refine: u32,
+    /// The primary's declared execution error (all 0 by default: exact execution).
+    pub execution: intervade_execution_error,
 }
 
 /// The C name of a field the core names after its own `Config` (`config.method.eps` is
@@ -187,6 +190,7 @@ impl intervade_config {
             time: TimeBisection { max_slices: self.max_slices },
             grid: self.grid,
             refine,
+            execution: self.execution.into(),
         };
         // The core's field names already start with `config.`; renamed to the C fields.
         config.validate().map_err(|e| Failure { field: c_field(e.field), ..Failure::core("", e) })?;
@@ -227,6 +231,7 @@ impl intervade_config {
             grid: c.grid,
             continuation: continuation_code(c.continuation) as u32,
             refine: u32::from(c.refine),
+            execution: c.execution.into(),
         }
     }
 }

@@ -7,7 +7,7 @@ use crate::model::{intervade_agent, intervade_command_box, intervade_sector};
 use crate::secondary::intervade_secondary;
 use crate::status::intervade_status;
 use core::ffi::c_char;
-use intervade_core::decide::primary_motion;
+use intervade_core::decide::{primary_motion, primary_reach};
 use intervade_core::inclusion::{test_motion_secondary, test_sector_sector};
 use intervade_core::{Agent, CommandBox, Inclusion};
 
@@ -96,8 +96,9 @@ pub extern "C" fn intervade_test_box_secondary(
         let config = crate::ptr::read(config, "config")?.to_core()?;
         crate::ptr::check_out(out, "out")?;
         let prepared = s.prepare(config.horizon).map_err(|e| Failure::core("secondary", e))?;
-        // The core's contact distance, as its decision uses it: never underestimated.
-        let reach = intervade_core::model::contact_distance(agent.radius, prepared.radius, config.margin);
+        // The core's contact distance, as its decision uses it (execution error included):
+        // never underestimated.
+        let reach = primary_reach(&agent, &b, &config, prepared.radius);
         let motion = primary_motion(&agent, &b, &config);
         let r = test_motion_secondary(&motion, &prepared, reach, config.horizon, config.time);
         crate::ptr::write(out, "out", inclusion_code(r))

@@ -48,8 +48,8 @@ pub use inclusion::{
 };
 pub use limits::{INTERVADE_MAX_BOXES, INTERVADE_MAX_ROUNDS, INTERVADE_MAX_SECONDARIES, INTERVADE_MAX_WAYPOINTS};
 pub use model::{
-    intervade_agent, intervade_agent_state, intervade_command, intervade_command_box, intervade_ibox3,
-    intervade_interval, intervade_limits, intervade_sector, intervade_vec3,
+    intervade_agent, intervade_agent_state, intervade_command, intervade_command_box, intervade_execution_error,
+    intervade_ibox3, intervade_interval, intervade_limits, intervade_sector, intervade_vec3,
 };
 pub use secondary::{
     intervade_aabb, intervade_constant_velocity, intervade_cooperative, intervade_random_mover, intervade_secondary,

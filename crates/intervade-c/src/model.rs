@@ -2,7 +2,7 @@
 //!
 //! Conversions copy fields only; the core validates (and the error names the field).
 
-use intervade_core::{Agent, AgentState, Command, CommandBox, IBox3, Interval, Limits, Sector, Vec3};
+use intervade_core::{Agent, AgentState, Command, CommandBox, ExecutionError, IBox3, Interval, Limits, Sector, Vec3};
 
 /// A point or vector (m, or m/s): x, y horizontal, z up.
 #[repr(C)]
@@ -54,6 +54,23 @@ pub struct intervade_limits {
     pub pitch_rate_max: f64,
     /// Greatest |pitch| (rad), at most π/2.
     pub pitch_max: f64,
+}
+
+/// A robot's declared execution error (`docs/guarantee.md`, "Execution error"): every bound
+/// `>= 0`, all 0 (the default) for exact execution.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct intervade_execution_error {
+    /// A command reaches the body up to this late (s); until then it keeps its velocity.
+    pub delay: f64,
+    /// |actual − commanded speed| at every instant (m/s).
+    pub speed: f64,
+    /// Actual yaw and pitch each within ± this of the commanded ones (rad).
+    pub heading: f64,
+    /// Tracking tube (m): an extra deviation of length at most `position + position_rate·t`.
+    pub position: f64,
+    /// Growth of the tracking tube (m/s).
+    pub position_rate: f64,
 }
 
 /// Position, speed, yaw (from +x toward +y) and pitch (from the xy-plane toward +z).
@@ -161,6 +178,20 @@ impl From<intervade_limits> for Limits {
             pitch_rate_max: l.pitch_rate_max,
             pitch_max: l.pitch_max,
         }
+    }
+}
+
+impl From<intervade_execution_error> for ExecutionError {
+    fn from(e: intervade_execution_error) -> Self {
+        let intervade_execution_error { delay, speed, heading, position, position_rate } = e;
+        ExecutionError { delay, speed, heading, position, position_rate }
+    }
+}
+
+impl From<ExecutionError> for intervade_execution_error {
+    fn from(e: ExecutionError) -> Self {
+        let ExecutionError { delay, speed, heading, position, position_rate } = e;
+        intervade_execution_error { delay, speed, heading, position, position_rate }
     }
 }
 

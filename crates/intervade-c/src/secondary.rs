@@ -232,6 +232,7 @@ impl intervade_secondary {
                     mover: c.mover.into(),
                     shared: (c.has_shared != 0).then(|| c.shared.into()),
                     brakes_after: c.brakes_after != 0,
+                    execution: intervade_core::ExecutionError::ZERO,
                 })
             }
             _ => {

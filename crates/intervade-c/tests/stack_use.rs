@@ -14,8 +14,8 @@
 
 use intervade_core::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
 use intervade_core::{
-    decide, Agent, AgentState, Command, Config, Continuation, Fallback, IBox3, Limits, Method, Motion, Secondary,
-    Strategy, Vec3, Workspace,
+    decide, Agent, AgentState, Command, Config, Continuation, ExecutionError, Fallback, IBox3, Limits, Method, Motion,
+    Secondary, Strategy, Vec3, Workspace,
 };
 
 const STACK: usize = 1 << 20;
@@ -69,11 +69,25 @@ fn neighbours(path: &[Waypoint]) -> Vec<Secondary<'_>> {
         Secondary::new(Motion::ConstantVelocity(cv(Vec3::ZERO, 50.0)), 0.5).unwrap(),
         Secondary::random(near, limits(), 0.125, 0.5).unwrap(),
         Secondary::new(
-            Motion::Cooperative(Cooperative { mover, shared: Some(Command::new(1.0, 2.5, 0.0)), brakes_after: true }),
+            Motion::Cooperative(Cooperative {
+                mover,
+                shared: Some(Command::new(1.0, 2.5, 0.0)),
+                brakes_after: true,
+                execution: ExecutionError::ZERO,
+            }),
             0.5,
         )
         .unwrap(),
-        Secondary::new(Motion::Cooperative(Cooperative { mover, shared: None, brakes_after: false }), 0.5).unwrap(),
+        Secondary::new(
+            Motion::Cooperative(Cooperative {
+                mover,
+                shared: None,
+                brakes_after: false,
+                execution: ExecutionError::ZERO,
+            }),
+            0.5,
+        )
+        .unwrap(),
         Secondary::new(Motion::Waypoints(Waypoints::new(path, 0.05).unwrap()), 0.4).unwrap(),
         Secondary::new(Motion::ConstantVelocity(cv(Vec3::new(0.8, -0.8, 0.0), 0.3)), 0.4).unwrap(),
         Secondary::sphere(Vec3::new(0.6, 1.0, 0.0), 0.3).unwrap(),

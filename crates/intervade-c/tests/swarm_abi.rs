@@ -15,8 +15,8 @@ use ::intervade_swarm::{
 };
 use intervade_c::swarm::*;
 use intervade_c::{
-    intervade_error, intervade_ibox3, intervade_interval, intervade_limits, intervade_sensed_state, intervade_status,
-    intervade_vec3, intervade_waypoint,
+    intervade_error, intervade_execution_error, intervade_ibox3, intervade_interval, intervade_limits,
+    intervade_sensed_state, intervade_status, intervade_vec3, intervade_waypoint,
 };
 use intervade_core::secondary::{Obstacle as Shape, SensedState};
 use intervade_core::{AgentState, Continuation, IBox3, Interval, Limits, Strategy, Vec3};
@@ -163,6 +163,7 @@ fn zeroed_config() -> intervade_swarm_config {
         anticipation: 0.0,
         preference: 0,
         continuation: 0,
+        execution: intervade_execution_error::default(),
     };
     intervade_swarm_config {
         dt: 0.0,
@@ -453,6 +454,16 @@ fn c_message(m: &Message) -> intervade_message {
             Continuation::Hold => 0,
             Continuation::Brake => 1,
         },
+        execution: {
+            let e = &m.execution;
+            intervade_execution_error {
+                delay: e.delay,
+                speed: e.speed,
+                heading: e.heading,
+                position: e.position,
+                position_rate: e.position_rate,
+            }
+        },
     }
 }
 
@@ -713,6 +724,16 @@ fn from_bytes(b: &[u8; size_of::<intervade_message>()]) -> intervade_message {
         has_command: i(core::mem::offset_of!(intervade_message, has_command)),
         command: intervade_c::intervade_command { speed: f(co), yaw: f(co + 8), pitch: f(co + 16) },
         continuation: i(core::mem::offset_of!(intervade_message, continuation)),
+        execution: {
+            let eo = core::mem::offset_of!(intervade_message, execution);
+            intervade_execution_error {
+                delay: f(eo),
+                speed: f(eo + 8),
+                heading: f(eo + 16),
+                position: f(eo + 24),
+                position_rate: f(eo + 32),
+            }
+        },
     }
 }
 

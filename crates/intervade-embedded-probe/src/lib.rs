@@ -85,7 +85,12 @@ fn decide_once(input: ProbeInput) -> Result<Real, intervade::Error> {
         )?,
         Secondary::new(Motion::Waypoints(Waypoints::new(&path, 0.05)?), 0.4)?,
         Secondary::new(
-            Motion::Cooperative(Cooperative { mover, shared: Some(Command::new(1.0, 2.0, 0.0)), brakes_after: false }),
+            Motion::Cooperative(Cooperative {
+                mover,
+                shared: Some(Command::new(1.0, 2.0, 0.0)),
+                brakes_after: false,
+                execution: intervade::ExecutionError::ZERO,
+            }),
             0.5,
         )?,
     ];

@@ -67,7 +67,9 @@ pub fn count(field: &str, v: CountArg) -> PyResult<usize> {
 /// "brake": heading held, speed down by accel_max·dt a step to speed_min), `margin` (m)
 /// added to the radii, `time_slices` per inclusion test, candidate `grid` per dimension,
 /// `refine` (bisect: test a candidate inside collision boxes on its own against those
-/// secondaries; False: the free set is U minus the boxes, fewer tests).
+/// secondaries; False: the free set is U minus the boxes, fewer tests), `execution` (the
+/// declared execution error, a dict of `delay`, `speed`, `heading`, `position`,
+/// `position_rate`, each absent key 0; None: exact execution).
 #[pyclass(name = "Config", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyConfig {
@@ -135,7 +137,8 @@ impl PyConfig {
         max_boxes=default_max_boxes(), strategy=name_of(&Config::default().strategy),
         fallback=name_of(&Config::default().fallback), dt=Config::default().dt, horizon=None,
         continuation=name_of(&Config::default().continuation), margin=Config::default().margin,
-        time_slices=default_time_slices(), grid=default_grid(), refine=Config::default().refine))]
+        time_slices=default_time_slices(), grid=default_grid(), refine=Config::default().refine,
+        execution=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         method: String,
@@ -151,6 +154,7 @@ impl PyConfig {
         time_slices: CountArg,
         grid: CountArg,
         refine: bool,
+        execution: Option<Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let (method, strategy, fallback, continuation) =
             (method.as_str(), strategy.as_str(), fallback.as_str(), continuation.as_str());
@@ -178,6 +182,7 @@ impl PyConfig {
             time: TimeBisection { max_slices: count("config.time_slices", time_slices)? },
             grid: count("config.grid", grid)?,
             refine,
+            execution: crate::execution::from_dict("config.execution", execution.as_ref())?,
         };
         core.validate().map_err(crate::errors::core)?;
         Ok(Self { core, steps, eps, max_boxes })
@@ -248,6 +253,11 @@ impl PyConfig {
     fn refine(&self) -> bool {
         self.core.refine
     }
+    /// The declared execution error, as a dict.
+    #[getter]
+    fn execution<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        crate::execution::to_dict(py, &self.core.execution)
+    }
 
     /// The settings as keyword arguments of `Config`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
@@ -265,6 +275,12 @@ impl PyConfig {
         d.set_item("time_slices", self.core.time.max_slices)?;
         d.set_item("grid", self.core.grid)?;
         d.set_item("refine", self.core.refine)?;
+        // None when exact: the keyword's default.
+        if self.core.execution.is_zero() {
+            d.set_item("execution", py.None())?;
+        } else {
+            d.set_item("execution", self.execution(py)?)?;
+        }
         Ok(d)
     }
 

@@ -14,6 +14,7 @@ mod compare;
 mod convert;
 mod decide;
 mod errors;
+mod execution;
 mod json;
 mod message;
 mod model;

@@ -142,9 +142,9 @@ pub fn widened(p: intervade::Vec3, bound: f64) -> IBox3 {
 
 /// One robot's message to its neighbours (`intervade_swarm::Message`): sender id, its
 /// priority for the decision at `state.time`, radius, limits, measured state, the command
-/// it took (None before it decided) and its continuation. `to_dict()` and
-/// `Message.from_dict()` carry it over any middleware (JSON-compatible values only);
-/// `to_json()` and `Message.from_json()` are the wire format of the robot nodes.
+/// it took (None before it decided), its continuation and its declared execution error.
+/// `to_dict()` and `Message.from_dict()` carry it over any middleware (JSON-compatible values
+/// only); `to_json()` and `Message.from_json()` are the wire format of the robot nodes.
 #[pyclass(name = "Message", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PyMessage(pub Message);
@@ -227,6 +227,12 @@ impl PyMessage {
     #[getter]
     fn continuation(&self) -> String {
         name_of(&self.0.continuation)
+    }
+    /// Its declared execution error, a dict (`delay`, `speed`, `heading`, `position`,
+    /// `position_rate`; all 0 when absent from the dict it was read from).
+    #[getter]
+    fn execution<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        crate::execution::to_dict(py, &self.0.execution)
     }
 
     fn __repr__(&self) -> String {

@@ -151,9 +151,10 @@ impl PySecondary {
     /// for this step (`shared`); it is then predictable over the first step, and random
     /// after it, or with `brakes_after=True` braking after it (heading held, speed down by
     /// accel_max·dt a step to speed_min: the protocol's contingency when every agent decides
-    /// with `continuation="brake"`; no effect without `shared`).
+    /// with `continuation="brake"`; no effect without `shared`). `execution`: its declared
+    /// execution error, a dict like `Config`'s (None: exact).
     #[staticmethod]
-    #[pyo3(signature = (state, limits, dt, radius, shared=None, *, brakes_after=false))]
+    #[pyo3(signature = (state, limits, dt, radius, shared=None, *, brakes_after=false, execution=None))]
     fn cooperative(
         state: &Bound<'_, PyAny>,
         limits: PyRef<'_, PyLimits>,
@@ -161,9 +162,11 @@ impl PySecondary {
         radius: f64,
         shared: Option<PyRef<'_, PyCommand>>,
         brakes_after: bool,
+        execution: Option<Bound<'_, pyo3::types::PyDict>>,
     ) -> PyResult<Self> {
         let mover = RandomMover { state: sensed(state, "state")?, limits: limits.0, dt };
-        let c = Cooperative { mover, shared: shared.map(|c| c.0), brakes_after };
+        let execution = crate::execution::from_dict("cooperative.execution", execution.as_ref())?;
+        let c = Cooperative { mover, shared: shared.map(|c| c.0), brakes_after, execution };
         OwnedSecondary::new(OwnedMotion::Plain(Motion::Cooperative(c)), radius).map(Self)
     }
 

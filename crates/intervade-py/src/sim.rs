@@ -30,7 +30,9 @@ fn sim_config(mut value: Value) -> PyResult<SimConfig> {
 /// "potential-field", "straight"), strategy, seed, max_rounds, max_neighbours,
 /// goal_tolerance, record_trajectories, and the tables interval={steps, eps, max_boxes,
 /// grid, fallback, time_slices}, potential={range, gain}, noise={position, velocity,
-/// delay_steps} as dicts (missing keys keep their defaults). Unknown names are rejected.
+/// delay_steps}, actual_execution={speed, heading} (the error the simulator applies to the
+/// controlled agents' commands) as dicts (missing keys keep their defaults). Unknown names
+/// are rejected.
 #[pyclass(name = "SimConfig", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]
 pub struct PySimConfig(pub SimConfig);

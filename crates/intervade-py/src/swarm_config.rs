@@ -91,7 +91,7 @@ fn swarm_config(mut value: Value) -> PyResult<SwarmConfig> {
 /// "orca", "potential-field", "straight"), strategy, seed, max_rounds, undecided ("yield",
 /// "random"), max_neighbours, sensing_range, and the tables interval={steps, eps,
 /// max_boxes, grid, fallback, time_slices, buffer, refine, anticipation, preference,
-/// continuation}, potential={range, gain}, orca={time_horizon, max_neighbours,
+/// continuation, execution={delay, speed, heading, position, position_rate}}, potential={range, gain}, orca={time_horizon, max_neighbours,
 /// perturbation} as dicts (missing keys keep their defaults). Unknown names are rejected.
 #[pyclass(name = "SwarmConfig", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]

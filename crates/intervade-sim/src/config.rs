@@ -2,6 +2,7 @@
 //! they take), plus what only a simulation has: sensing noise, the goal tolerance and the
 //! recording of trajectories. The TOML `[config]` table of a scenario is this struct.
 
+use crate::actual_execution::ActualExecution;
 use crate::error::SimError;
 use crate::scenario::strict::table;
 use intervade::Strategy;
@@ -69,6 +70,11 @@ pub struct SimConfig {
     pub goal_tolerance: f64,
     /// Record every agent's position at every step (`Simulation::trajectories`).
     pub record_trajectories: bool,
+    /// The execution error the simulator applies to the controlled agents' commands
+    /// (`[config.actual_execution]`), apart from the one they declare
+    /// (`[config.interval.execution]`, which their proofs cover).
+    #[serde(deserialize_with = "table", skip_serializing_if = "ActualExecution::is_zero")]
+    pub actual_execution: ActualExecution,
 }
 
 impl Default for SimConfig {
@@ -101,6 +107,7 @@ impl SimConfig {
             sensing_range: s.sensing_range,
             goal_tolerance: 0.5,
             record_trajectories: true,
+            actual_execution: ActualExecution::default(),
         }
     }
 
@@ -136,6 +143,7 @@ impl SimConfig {
                 format!("must be at most {}, got {}", Self::MAX_DELAY_STEPS, self.noise.delay_steps),
             ));
         }
+        self.actual_execution.validate()?;
         non_negative("config.goal_tolerance", self.goal_tolerance)
     }
 }

@@ -42,6 +42,7 @@
 extern crate alloc;
 
 mod accounting;
+mod actual_execution;
 mod admit;
 mod advance;
 mod compare;
@@ -59,6 +60,7 @@ mod simulation;
 mod spec;
 mod step;
 
+pub use actual_execution::ActualExecution;
 pub use compare::{
     compare, compare_scenario, compare_with, distinct_methods, CompareOptions, CompareRun, DEFAULT_COMPARE_METHODS,
 };

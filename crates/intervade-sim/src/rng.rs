@@ -12,6 +12,8 @@ pub(crate) enum Purpose {
     Noise = 2,
     /// Scenario generators.
     Layout = 4,
+    /// The actual execution error of a controlled agent's command.
+    Execution = 5,
 }
 
 impl Purpose {

@@ -76,6 +76,8 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         .map(|a| match &a.kind {
             AgentKind::Predictable(path) => path_motion(path, a.start, time, dt).1,
             AgentKind::Static(_) => Vec3::ZERO,
+            // A controlled agent's body moves by its command as actually executed.
+            _ if decided[a.id].is_some() => c.actual_execution.executed(commands[a.id], c.seed, a.id, step).velocity(),
             _ => commands[a.id].velocity(),
         })
         .collect();

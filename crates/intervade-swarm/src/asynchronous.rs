@@ -18,6 +18,12 @@
 //! - **Stale** (no command, or `a − ε < 0`: the command may not have started): the message's
 //!   state aged by `|a| + ε`.
 //!
+//! A sender's declared execution error (`Message::execution`, `docs/guarantee.md`,
+//! "Execution error") widens all of it: its command to the box its executions may take,
+//! joined with the velocity it had while its delay may last; its limits by its speed and
+//! heading errors; its position by the tube at the message's greatest age. (The core then
+//! widens the state it gets by the same error again, from now: room to spare, never less.)
+//!
 //! Aging here counts whole steps for the rates (`aged_in_steps`): a sender changes its command
 //! at once at each step start, so over an age that holds part of a step it may have changed by a
 //! whole step.
@@ -27,8 +33,9 @@ use crate::error::SwarmError;
 use crate::measured::{grow, Measured};
 use crate::message::Message;
 use crate::robot::{Robot, Surroundings};
+use intervade::model::direction_enclosure;
 use intervade::secondary::SensedState;
-use intervade::{CommandBox, IBox3, Interval};
+use intervade::{CommandBox, ExecutionError, IBox3, Interval};
 
 /// A yaw interval at least this wide holds every heading.
 const FULL_TURN: f64 = 2.0 * core::f64::consts::PI;
@@ -37,21 +44,32 @@ const FULL_TURN: f64 = 2.0 * core::f64::consts::PI;
 /// [`Model::Stale`]). `dt`: every robot's step; `clock_offset`: the bound on the difference of
 /// the two clocks (s, `>= 0`).
 pub fn sender_state(m: &Message, now: f64, dt: f64, clock_offset: f64) -> (SensedState, Model) {
+    let e = m.execution;
+    let m = &executing(m);
     let age = now - m.stamp();
     let (first, last) = (age - clock_offset, age + clock_offset);
     let Some(c) = m.command.filter(|_| first >= 0.0) else {
-        return (aged_in_steps(&m.state.state, m, age.abs() + clock_offset, dt), Model::Stale);
+        let aged = aged_in_steps(&m.state.state, m, age.abs() + clock_offset, dt);
+        return (tube(aged, &e, age.abs() + clock_offset), Model::Stale);
     };
-    let velocity = CommandBox::point(c).velocity_enclosure();
+    let executed = if e.is_zero() { CommandBox::point(c) } else { e.widen(&CommandBox::point(c)) };
+    let mut velocity = executed.velocity_enclosure();
+    if e.delay > 0.0 {
+        // Until the command reaches the body it keeps the velocity it had.
+        let s = &m.state.state;
+        velocity = velocity.hull(direction_enclosure(s.yaw, s.pitch).mul_interval(s.speed));
+    }
     let on_command = |ages: Interval| SensedState {
-        // p + v·[ages]: outward-rounded interval products and sums.
+        // p + v·[ages]: outward-rounded interval products and sums (v's mean over any time
+        // lies in the box, which is convex).
         position: m.state.state.position + velocity.mul_interval(ages),
-        speed: Interval::point(c.speed),
-        yaw: Interval::point(c.yaw),
-        pitch: Interval::point(c.pitch),
+        speed: executed.speed,
+        yaw: executed.yaw,
+        pitch: executed.pitch,
     };
     if last <= dt {
-        return (with_slack(on_command(Interval::new_unchecked(first, last))), Model::Committed);
+        let state = with_slack(on_command(Interval::new_unchecked(first, last)));
+        return (tube(state, &e, last), Model::Committed);
     }
     let at_end = with_slack(on_command(Interval::point(dt)));
     let mut after = aged_in_steps(&at_end, m, last - dt, dt);
@@ -59,7 +77,33 @@ pub fn sender_state(m: &Message, now: f64, dt: f64, clock_offset: f64) -> (Sense
         // The true age may still be within the command's step: its path up to the step's end.
         after.position = after.position.hull(with_slack(on_command(Interval::new_unchecked(first, dt))).position);
     }
-    (after, Model::Committed)
+    (tube(after, &e, last), Model::Committed)
+}
+
+/// `m` with the limits its execution error lets its body reach: speeds `± speed` past its
+/// limits, pitch `± heading` past its limit (within π/2). Unchanged when exact.
+fn executing(m: &Message) -> Message {
+    let e = &m.execution;
+    if e.is_zero() {
+        return *m;
+    }
+    let mut limits = m.limits;
+    limits.speed_min = (limits.speed_min - e.speed).max(0.0);
+    limits.speed_max += e.speed;
+    limits.pitch_max = (limits.pitch_max + e.heading).min(core::f64::consts::FRAC_PI_2);
+    Message { limits, ..*m }
+}
+
+/// `s` with its position widened by the tube at `age`, `position + position_rate·age` (a
+/// ball, inside the box of the same half-side; four ε relative absorb the sum's rounding);
+/// unchanged when exact.
+fn tube(mut s: SensedState, e: &ExecutionError, age: f64) -> SensedState {
+    if e.is_zero() {
+        return s;
+    }
+    let r = (e.position + e.position_rate * age.max(0.0)) * (1.0 + 4.0 * f64::EPSILON);
+    s.position = s.position + IBox3::centered(intervade::Vec3::ZERO, r);
+    s
 }
 
 /// `state` aged by `age` (`>= 0`) for a sender whose command changes once a step: its position

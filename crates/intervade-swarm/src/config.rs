@@ -5,7 +5,7 @@
 use crate::error::SwarmError;
 use core::fmt;
 use core::str::FromStr;
-use intervade::{Config, Continuation, Fallback, Method, Strategy};
+use intervade::{Config, Continuation, ExecutionError, Fallback, Method, Strategy};
 use serde::{Deserialize, Serialize};
 
 /// How the controlled (cooperative) agents choose their commands in a run.
@@ -106,6 +106,11 @@ pub struct IntervalParams {
     /// `brake`, cooperative neighbours are taken to brake after their step too (the
     /// protocol's contingency, `docs/swarm.md`).
     pub continuation: Continuation,
+    /// The execution error every agent of the swarm declares (`intervade::ExecutionError`):
+    /// its decisions are proved against it, and its messages tell its neighbours (left out
+    /// of the serde form when zero).
+    #[serde(skip_serializing_if = "ExecutionError::is_zero")]
+    pub execution: ExecutionError,
 }
 
 /// What an interval method's strategy is given as the preferred command: the proof decides
@@ -160,6 +165,7 @@ impl Default for IntervalParams {
             anticipation: 1.0,
             preference: Preference::Orca,
             continuation: core.continuation,
+            execution: core.execution,
         }
     }
 }
@@ -284,6 +290,7 @@ impl SwarmConfig {
             time: intervade::inclusion::TimeBisection { max_slices: p.time_slices },
             grid: p.grid,
             refine: p.refine,
+            execution: p.execution,
         }
     }
 }

@@ -169,6 +169,10 @@ impl SwarmConfig {
         if self.max_neighbours == 0 {
             return Err(SwarmError::new("config.max_neighbours", "must be at least 1"));
         }
+        // Every method: the execution error is declared in every message.
+        self.interval.execution.validate().map_err(|e| {
+            SwarmError::new(e.field.replace("config.execution.", "config.interval.execution."), e.reason)
+        })?;
         if self.method.is_interval() {
             self.core().validate().map_err(|e| {
                 let field = e

@@ -4,7 +4,7 @@
 
 use crate::entity::Id;
 use crate::measured::Measured;
-use intervade::{Command, Continuation, Limits};
+use intervade::{Command, Continuation, ExecutionError, Limits};
 use serde::{Deserialize, Serialize};
 
 /// One robot's message to its neighbours.
@@ -25,6 +25,11 @@ pub struct Message {
     pub command: Option<Command>,
     /// What it does after that step (`Brake`: the protocol's braking contingency).
     pub continuation: Continuation,
+    /// Its declared execution error: its body may deviate this far from its command
+    /// (absent in older messages: zero; left out when zero, so exact senders' messages keep
+    /// their form).
+    #[serde(default, skip_serializing_if = "ExecutionError::is_zero")]
+    pub execution: ExecutionError,
 }
 
 impl Message {
@@ -48,6 +53,15 @@ impl Message {
     pub fn validate(&self, field: &str) -> Result<(), crate::SwarmError> {
         crate::config_check::body(field, self.radius, Some(&self.limits))?;
         self.state.validate("state").map_err(|e| e.under(field))?;
+        self.execution
+            .validate_as([
+                "execution.delay",
+                "execution.speed",
+                "execution.heading",
+                "execution.position",
+                "execution.position_rate",
+            ])
+            .map_err(|e| crate::SwarmError::new(e.field, e.reason).under(field))?;
         if let Some(c) = self.command {
             Command::checked(c.speed, c.yaw, c.pitch)
                 .map_err(|e| crate::SwarmError::new("command", e.reason).under(field))?;

@@ -98,6 +98,7 @@ impl Robot {
             state: *own,
             command: None,
             continuation: self.config.interval.continuation,
+            execution: self.config.interval.execution,
         }
     }
 
@@ -196,6 +197,7 @@ impl Robot {
             state: Measured { time: view.now, state: view.own },
             command: Some(decision.command),
             continuation: self.config.interval.continuation,
+            execution: self.config.interval.execution,
         };
         Ok((decision, message))
     }

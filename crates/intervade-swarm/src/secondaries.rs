@@ -73,13 +73,16 @@ pub(crate) fn secondaries<'p>(
                 let mover = RandomMover { state: message_state(m, view.now), limits: m.limits, dt: c.dt };
                 let model = model_of(m, view.now, priority, view.id, assume_yield);
                 let brakes_after = m.continuation == Continuation::Brake;
+                // Its declared execution error widens every model of it (a stale one, random,
+                // too: its body may run past its limits by it).
+                let execution = m.execution;
+                let cooperative = |shared| Motion::Cooperative(Cooperative { mover, shared, brakes_after, execution });
                 let motion = match model {
-                    Model::Stale => Motion::Random(mover),
-                    Model::Shared => Motion::Cooperative(Cooperative { mover, shared: m.command, brakes_after }),
-                    Model::Yielding => {
-                        Motion::Cooperative(Cooperative { mover, shared: Some(braking(&mover)), brakes_after })
-                    }
-                    _ => Motion::Cooperative(Cooperative { mover, shared: None, brakes_after }),
+                    Model::Stale if execution.is_zero() => Motion::Random(mover),
+                    Model::Stale => cooperative(None),
+                    Model::Shared => cooperative(m.command),
+                    Model::Yielding => cooperative(Some(braking(&mover))),
+                    _ => cooperative(None),
                 };
                 (motion, model)
             }

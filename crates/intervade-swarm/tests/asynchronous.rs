@@ -109,6 +109,7 @@ fn a_message_holds_its_sender_now_and_over_the_horizon() {
             state: Measured { time: stamp, state },
             command,
             continuation: intervade::Continuation::Hold,
+            execution: intervade::ExecutionError::ZERO,
         };
         // The receiver hears it at true time `age` (>= 0: nothing arrives before it is sent).
         let age = 4.0 * dt * 0.5 * (n.next() + 1.0);

@@ -18,7 +18,7 @@ pub mod secondary;
 pub use decide::{decide, decide_with, Config, Continuation, Decision, Fallback, Method, Strategy, Workspace};
 pub use error::Error;
 pub use interval::{IBox3, Inclusion, Interval};
-pub use model::{Agent, AgentState, Command, CommandBox, Limits, Sector, Vec3};
+pub use model::{Agent, AgentState, Command, CommandBox, ExecutionError, Limits, Sector, Vec3};
 pub use real::Real;
 pub use secondary::{Motion, Secondary};
 

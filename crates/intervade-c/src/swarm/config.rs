@@ -6,6 +6,7 @@ use super::error::Fail;
 use crate::config::{continuation_code, fallback_code};
 use crate::error::intervade_error;
 use crate::limits::{INTERVADE_MAX_BOXES, INTERVADE_MAX_ROUNDS, INTERVADE_MAX_SECONDARIES};
+use crate::model::intervade_execution_error;
 use crate::status::intervade_status;
 use intervade_core::{Continuation, Fallback, Strategy};
 use intervade_swarm::{
@@ -83,6 +84,8 @@ pub struct intervade_swarm_interval_params {
     /// An `intervade_continuation` value: what a decision assumes of its agent after the
     /// step (with brake, cooperative neighbours are taken to brake after theirs too).
     pub continuation: i32,
+    /// The execution error every robot declares (all 0: exact execution).
+    pub execution: intervade_execution_error,
 }
 
 /// Parameters of the potential-field method (`PotentialParams`).
@@ -241,6 +244,7 @@ impl intervade_swarm_config {
             anticipation,
             preference,
             continuation,
+            execution,
         } = interval;
         let PotentialParams { range, gain } = potential;
         let OrcaParams { time_horizon, max_neighbours: orca_neighbours, perturbation } = orca;
@@ -265,6 +269,7 @@ impl intervade_swarm_config {
                     Preference::Orca => intervade_preference::INTERVADE_PREFERENCE_ORCA,
                 } as i32,
                 continuation: continuation_to_c(continuation),
+                execution: execution.into(),
             },
             potential: intervade_swarm_potential_params { range, gain },
             orca: intervade_swarm_orca_params { time_horizon, max_neighbours: orca_neighbours, perturbation },
@@ -366,6 +371,7 @@ impl intervade_swarm_config {
                 anticipation: p.anticipation,
                 preference,
                 continuation: continuation("config.interval.continuation", p.continuation)?,
+                execution: p.execution.into(),
             },
             potential: PotentialParams { range: self.potential.range, gain: self.potential.gain },
             orca: OrcaParams {

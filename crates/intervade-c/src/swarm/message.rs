@@ -5,7 +5,7 @@
 use super::config::{continuation, continuation_to_c, flag};
 use super::error::Fail;
 use super::state::{intervade_measured, limits_to_c};
-use crate::model::{intervade_command, intervade_limits};
+use crate::model::{intervade_command, intervade_execution_error, intervade_limits};
 use intervade_swarm::Message;
 
 /// One robot's message to its neighbours: sent before it decides (`has_command == 0`) and
@@ -29,12 +29,14 @@ pub struct intervade_message {
     pub command: intervade_command,
     /// An `intervade_continuation` value: what it does after that step.
     pub continuation: i32,
+    /// Its declared execution error (all 0: it executes its commands exactly).
+    pub execution: intervade_execution_error,
 }
 
 impl intervade_message {
     /// The C form of a message (a missing command is written as zeros).
     pub(crate) fn from_rust(m: &Message) -> Self {
-        let Message { id, priority, radius, limits, state, command, continuation } = *m;
+        let Message { id, priority, radius, limits, state, command, continuation, execution } = *m;
         Self {
             id,
             priority,
@@ -44,6 +46,7 @@ impl intervade_message {
             has_command: i32::from(command.is_some()),
             command: command.map(Into::into).unwrap_or_default(),
             continuation: continuation_to_c(continuation),
+            execution: execution.into(),
         }
     }
 
@@ -59,6 +62,7 @@ impl intervade_message {
             state: self.state.to_rust(),
             command: has_command.then(|| self.command.into()),
             continuation: continuation(&format!("{field}.continuation"), self.continuation)?,
+            execution: self.execution.into(),
         };
         m.validate(field)?;
         Ok(m)

@@ -2,10 +2,9 @@
 
 use crate::cli_error::{CliError, CliResult};
 use crate::problem::Problem;
-use intervade::decide::primary_motion;
+use intervade::decide::{primary_motion, primary_reach};
 use intervade::decide::{Buffers, Pending, SecondaryResult};
 use intervade::inclusion::{test_motion_secondary, TimeBisection, MAX_SLICES};
-use intervade::model::contact_distance;
 use intervade::{decide_with, Command, CommandBox, Decision, IBox3, Inclusion, Method, Secondary};
 
 /// The outcome of one decision, with what the output and the figure need.
@@ -51,8 +50,8 @@ pub fn solve(p: &Problem) -> CliResult<Solved> {
     let check = prepared
         .iter()
         .map(|s| {
-            // The core's contact distance: the reach is never underestimated.
-            let reach = contact_distance(p.agent.radius, s.radius, p.config.margin);
+            // The core's contact distance (execution error included): never underestimated.
+            let reach = primary_reach(&p.agent, &CommandBox::point(decision.command), &p.config, s.radius);
             // The most time slices: a point is at least as decidable as the box that proved it.
             test_motion_secondary(&motion, s, reach, p.config.horizon, TimeBisection { max_slices: MAX_SLICES })
         })

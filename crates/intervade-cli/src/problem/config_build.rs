@@ -73,6 +73,7 @@ pub fn build_config(c: &ConfigInput) -> CliResult<Config> {
         time: TimeBisection { max_slices: c.time_slices },
         grid: c.grid,
         refine: c.refine,
+        execution: c.execution,
     };
     config.validate().map_err(|e| core_error("config", e))?;
     Ok(config)

@@ -6,7 +6,7 @@
 
 use super::secondary_schema::SecondaryInput;
 use crate::input::objects_only;
-use intervade::{Continuation, Fallback, Strategy};
+use intervade::{Continuation, ExecutionError, Fallback, Strategy};
 use serde::{Deserialize, Serialize};
 
 // A sequence where one of these is expected is an error, not fields by order.
@@ -143,6 +143,10 @@ pub struct ConfigInput {
     /// Bisect: test a candidate inside collision boxes on its own against those secondaries.
     /// Default true.
     pub refine: bool,
+    /// The primary's declared execution error (`{"delay", "speed", "heading", "position",
+    /// "position_rate"}`, each default 0): proofs hold for every execution within it.
+    #[serde(skip_serializing_if = "ExecutionError::is_zero")]
+    pub execution: ExecutionError,
 }
 
 /// A unit enum from its name. serde_json reports any non-string where an enum is expected as
@@ -171,6 +175,7 @@ impl Default for ConfigInput {
             time_slices: c.time.max_slices,
             grid: c.grid,
             refine: c.refine,
+            execution: c.execution,
         }
     }
 }

@@ -142,7 +142,12 @@ pub fn build_secondary(index: usize, s: &SecondaryInput, dt: f64) -> CliResult<O
             let mover = build_mover(&path, s, dt)?;
             let shared = s.shared.as_ref().map(|c| build_command(&join(&path, "shared"), c)).transpose()?;
             let brakes_after = s.brakes_after.unwrap_or(false);
-            OwnedMotion::Cooperative(Cooperative { mover, shared, brakes_after })
+            OwnedMotion::Cooperative(Cooperative {
+                mover,
+                shared,
+                brakes_after,
+                execution: intervade::ExecutionError::ZERO,
+            })
         }
     };
     let name = s.name.clone().unwrap_or_else(|| format!("#{index}"));

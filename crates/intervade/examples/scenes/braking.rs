@@ -34,7 +34,12 @@ pub fn secondaries() -> Vec<Secondary<'static>> {
             let state = AgentState::new(p, c.speed, c.yaw, c.pitch).unwrap();
             let mover = RandomMover { state: SensedState::exact(&state), limits: limits(), dt: DT };
             let shared = (i < 6).then_some(c);
-            let motion = Motion::Cooperative(Cooperative { mover, shared, brakes_after: true });
+            let motion = Motion::Cooperative(Cooperative {
+                mover,
+                shared,
+                brakes_after: true,
+                execution: intervade::ExecutionError::ZERO,
+            });
             Secondary::new(motion, 1.5).unwrap()
         })
         .collect()

@@ -2,7 +2,7 @@
 
 use crate::error::{non_negative, positive, Error};
 use crate::inclusion::{TimeBisection, MAX_SLICES};
-use crate::model::DIMS;
+use crate::model::{ExecutionError, DIMS};
 use crate::real::Real;
 
 /// How the collision sets are computed (docs/design.md §5).
@@ -128,6 +128,9 @@ pub struct Config {
     /// heading, when no free box holds them (braking lies on an edge of `U`, in boxes that
     /// stay undecided). At most one test per candidate and secondary.
     pub refine: bool,
+    /// The primary's declared execution error: every proof holds for every execution within
+    /// it (`docs/guarantee.md`, "Execution error"). Zero (the default): exact execution.
+    pub execution: ExecutionError,
 }
 
 impl Default for Config {
@@ -143,6 +146,7 @@ impl Default for Config {
             time: TimeBisection::default(),
             grid: 5,
             refine: true,
+            execution: ExecutionError::ZERO,
         }
     }
 }
@@ -187,6 +191,6 @@ impl Config {
         if self.grid == 0 || self.grid > 16 {
             return Err(Error::new("config.grid", "must be within 1..=16"));
         }
-        Ok(())
+        self.execution.validate()
     }
 }

@@ -8,12 +8,12 @@
 //! ([`free_of_reach_ball`]: no reachable sets, no trigonometry); proved free that way, it is
 //! prepared only if the fast path fails later, when the full method needs it.
 
-use super::problem::primary_motion;
+use super::problem::{executed, execution_inflation, inflated, primary_motion};
 use super::{Config, SecondaryResult};
 use crate::error::Error;
 use crate::inclusion::{free_of_reach_ball, test_free_or_not};
 use crate::interval::{IBox3, Inclusion};
-use crate::model::{contact_distance, Agent, CommandBox};
+use crate::model::{contact_distance, Agent, CommandBox, Vec3};
 use crate::secondary::{Prepared, Secondary};
 
 /// What the fast path did: the tests it ran, and whether the preferred command was proved
@@ -39,11 +39,19 @@ pub(crate) fn cull_and_try<'s>(
     // products and sums below (at most 7 roundings of ε/2 for the squared reach) in both
     // precisions.
     let primary_reach = IBox3::centered(agent.state.position, agent.limits.speed_max * horizon * 1.000001);
+    // An executed command may be `speed` faster, and the body off its path by the inflation:
+    // both widen the primary's reach (exact execution: 0, the bounds unchanged).
+    let e = &config.execution;
+    let slack = execution_inflation(agent, config, agent.limits.speed_max + e.speed)
+        .map_or(0.0, |i| (e.speed * horizon + i) * 1.000001);
+    let primary_reach = if slack > 0.0 { primary_reach + IBox3::centered(Vec3::ZERO, slack) } else { primary_reach };
     let far = |s: &Secondary| {
         let reach = (agent.radius + s.radius + config.margin) * 1.000001;
         s.coarse_bounds(horizon).is_some_and(|b| (primary_reach - b).norm2_lower() > reach * reach)
     };
     let motion = preferred.map(|b| primary_motion(agent, b, config));
+    // The inflation of the contact distances, for the executed speeds of the preferred command.
+    let inflation = preferred.and_then(|b| execution_inflation(agent, config, executed(b, e).speed.hi));
     let mut fast = FastPath { tests: 0, all_free: motion.is_some() };
     let mut deferred = false;
     for (j, (slot, s)) in prepared.iter_mut().zip(secondaries).enumerate() {
@@ -54,7 +62,7 @@ pub(crate) fn cull_and_try<'s>(
             }
             continue;
         }
-        let reach = contact_distance(agent.radius, s.radius, config.margin);
+        let reach = inflated(contact_distance(agent.radius, s.radius, config.margin), inflation);
         let motion = motion.as_ref().filter(|_| fast.all_free);
         if let (Some(m), Some(ball)) = (motion, s.reach_ball()) {
             if free_of_reach_ball(m, &ball, reach, horizon) {

@@ -17,5 +17,5 @@ pub use crate::collision::{PavingCounts, Pending};
 pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_BOXES, MAX_STEPS_PER_DIM};
 pub use decide::{decide, decide_with};
 pub use decision::{Decision, SecondaryResult};
-pub use problem::primary_motion;
+pub use problem::{primary_motion, primary_reach};
 pub use workspace::{Buffers, Workspace};

@@ -30,7 +30,7 @@ impl PavingTests for Problem<'_, '_> {
     /// Whether every command of `b` certainly meets a secondary of `active`
     /// (`inclusion::certain_collision`: one position box per secondary, no test counted).
     fn all_collide(&mut self, b: &CommandBox, active: Active) -> bool {
-        let motion = self.motion(b);
+        let motion = self.commanded_motion(b);
         (0..self.secondaries.len()).filter(|&j| active.contains(j)).any(|j| {
             let Some(s) = &self.secondaries[j] else { return false };
             certain_collision(&motion, b, s, self.reach_lower(s), self.horizon)

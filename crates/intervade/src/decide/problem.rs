@@ -5,22 +5,58 @@ use crate::inclusion::{
     clearance_motion_secondary, still_positions, test_along_path, test_free_or_not, test_motion_secondary,
     test_remembering, BrakingMemo, PrimaryMotion, TimeBisection,
 };
-use crate::interval::{IBox3, Inclusion, Interval, SinCosMemo};
-use crate::model::{direction_enclosure, direction_from, Agent, BrakingPath, Command, CommandBox, Limits, Vec3};
+use crate::interval::{up, IBox3, Inclusion, Interval, SinCosMemo};
+use crate::model::{
+    direction_enclosure, direction_from, Agent, BrakingPath, Command, CommandBox, ExecutionError, Limits, Vec3,
+};
 use crate::real::Real;
 use crate::secondary::Prepared;
 
 /// Slices used to bound the clearance of one candidate command.
 const CLEARANCE_SLICES: usize = 4;
 
-/// The primary's motion for the commands of `b` under `config` (continuation included): what
-/// the tests of a decision check.
+/// The primary's motion for the commands of `b` under `config` (continuation and execution
+/// error included): what the tests of a decision check.
 pub fn primary_motion(agent: &Agent, b: &CommandBox, config: &Config) -> PrimaryMotion {
+    let b = &executed(b, &config.execution);
     let direction = direction_enclosure(b.yaw, b.pitch);
     let p = agent.state.position;
     let then =
         (config.continuation == Continuation::Brake).then(|| braking_path(p, &agent.limits, b, direction, config.dt));
     PrimaryMotion { position: p, velocity: direction.mul_interval(b.speed), then }
+}
+
+/// The contact distance the tests of [`primary_motion`] of box `b` use against a secondary
+/// of `radius`: `rho + rho' + margin` rounded up, grown by the execution error's inflation
+/// (`docs/guarantee.md`, "Execution error").
+pub fn primary_reach(agent: &Agent, b: &CommandBox, config: &Config, radius: Real) -> Real {
+    let speed_hi = executed(b, &config.execution).speed.hi;
+    let reach = crate::model::contact_distance(agent.radius, radius, config.margin);
+    inflated(reach, execution_inflation(agent, config, speed_hi))
+}
+
+/// The commands the body may execute for those of `b` (`ExecutionError::widen`): `b` itself,
+/// untouched, when the execution is exact.
+pub(crate) fn executed(b: &CommandBox, e: &ExecutionError) -> CommandBox {
+    if e.is_zero() {
+        *b
+    } else {
+        e.widen(b)
+    }
+}
+
+/// How much every contact distance grows for the execution error of `config`, for commands
+/// whose executed speeds are at most `speed_hi` (`ExecutionError::inflation`); `None` when
+/// the execution is exact (then no distance changes, bit for bit).
+pub(crate) fn execution_inflation(agent: &Agent, config: &Config, speed_hi: Real) -> Option<Real> {
+    let e = &config.execution;
+    let brakes = config.continuation == Continuation::Brake;
+    (!e.is_zero()).then(|| e.inflation(agent.state.speed, speed_hi, config.horizon, brakes))
+}
+
+/// A contact distance grown by the execution error's inflation, rounded up.
+pub(crate) fn inflated(reach: Real, inflation: Option<Real>) -> Real {
+    inflation.map_or(reach, |i| up(reach + i))
 }
 
 /// The braking path from `p` of box `b` (heading `direction`), held `hold` then braking.
@@ -52,6 +88,10 @@ pub(crate) struct Problem<'a, 's> {
     /// (`Continuation::Brake` only: a kilobyte not to clear otherwise; held by reference, so
     /// that the problem is small to move).
     braking_memo: Option<&'a mut BrakingMemo>,
+    /// The declared execution error, and the inflation of every contact distance it takes for
+    /// the commands of `U` (`None`: exact execution, nothing widened).
+    execution: ExecutionError,
+    inflation: Option<Real>,
 }
 
 impl<'a, 's> Problem<'a, 's> {
@@ -76,14 +116,19 @@ impl<'a, 's> Problem<'a, 's> {
             yaw_trig: SinCosMemo::new(),
             pitch_trig: SinCosMemo::new(),
             braking_memo,
+            execution: config.execution,
+            // Every box tested lies in U: U's greatest executed speed bounds theirs.
+            inflation: execution_inflation(agent, config, executed(admissible, &config.execution).speed.hi),
         }
     }
 
+    /// The contact distance with `s`, grown by the execution error's inflation.
     pub(crate) fn reach(&self, s: &Prepared) -> Real {
-        crate::model::contact_distance(self.radius, s.radius, self.margin)
+        inflated(crate::model::contact_distance(self.radius, s.radius, self.margin), self.inflation)
     }
 
-    /// A lower bound of the contact distance with `s`, for proofs of a collision.
+    /// A lower bound of the contact distance with `s`, for proofs of a collision (of the
+    /// commanded motion: `Problem::commanded_motion`).
     pub(crate) fn reach_lower(&self, s: &Prepared) -> Real {
         crate::model::contact_distance_lower(self.radius, s.radius, self.margin)
     }
@@ -100,7 +145,16 @@ impl<'a, 's> Problem<'a, 's> {
         }
     }
 
+    /// The motion of the commands the body may execute for those of `b`: what proofs test.
     pub(crate) fn motion(&mut self, b: &CommandBox) -> PrimaryMotion {
+        let b = executed(b, &self.execution);
+        self.commanded_motion(&b)
+    }
+
+    /// The motion of the commands of `b` as commanded (no execution error): what a proof of
+    /// a certain collision tests, since a commanded motion that collides is also an
+    /// executed one, so no box it drops could have been proved free.
+    pub(crate) fn commanded_motion(&mut self, b: &CommandBox) -> PrimaryMotion {
         let direction = self.direction(b);
         PrimaryMotion {
             position: self.position,
@@ -150,6 +204,8 @@ impl<'a, 's> Problem<'a, 's> {
         let Some(s) = &self.secondaries[j] else { return Inclusion::Free };
         let Some(still) = still_positions(s, self.horizon) else { return self.test_motion(motion, j, true) };
         let (reach, radius) = (self.reach(s), s.radius);
+        // The path of the executed commands: `motion` is theirs.
+        let b = &executed(b, &self.execution);
         let direction = self.direction(b);
         self.tests += 1;
         test_along_path(motion, b, direction, (still, radius), reach, self.horizon, self.time)
@@ -170,7 +226,9 @@ impl<'a, 's> Problem<'a, 's> {
 
     /// [`Problem::clearance`] over the secondaries `j` with `which(j)` (`INFINITY` if none).
     pub(crate) fn clearance_among(&self, c: &Command, floor: Real, which: impl Fn(usize) -> bool) -> Real {
-        let b = CommandBox::point(*c);
+        // The executed commands, against contact distances grown by the inflation: so the
+        // bound is the clearance of every execution within the declared error.
+        let b = executed(&CommandBox::point(*c), &self.execution);
         let direction = direction_enclosure(b.yaw, b.pitch);
         let then = self.then(&b, direction);
         let motion = PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then };

@@ -112,11 +112,7 @@ impl<'a> Secondary<'a> {
     pub(crate) fn reach_ball(&self) -> Option<ReachBall> {
         match &self.motion {
             Motion::Random(r) => Some(ReachBall { position: r.state.position, speed: r.limits.speed_max }),
-            Motion::Cooperative(c) => {
-                // Its shared command may be faster than its limit (it is held one step).
-                let shared = c.shared.map_or(0.0, |s| s.speed);
-                Some(ReachBall { position: c.mover.state.position, speed: c.mover.limits.speed_max.max(shared) })
-            }
+            Motion::Cooperative(c) => Some(c.reach_ball()),
             _ => None,
         }
     }
@@ -148,7 +144,7 @@ impl<'a> Secondary<'a> {
             Motion::ConstantVelocity(cv) => PreparedMotion::ConstantVelocity(cv),
             Motion::Waypoints(w) => PreparedMotion::Waypoints(w),
             Motion::Cooperative(c) => {
-                c.braking_path().map_or(PreparedMotion::Reach(Reach::EMPTY), PreparedMotion::Braking)
+                c.braking_path(horizon).map_or(PreparedMotion::Reach(Reach::EMPTY), PreparedMotion::Braking)
             }
             Motion::Random(_) => PreparedMotion::Reach(Reach::EMPTY),
         };

@@ -9,7 +9,8 @@ use super::truth::{p3, primary_path, Segment};
 use super::{real, wide};
 use intervade::secondary::{ConstantVelocity, Cooperative, RandomMover, SensedState, Waypoint, Waypoints};
 use intervade::{
-    Agent, AgentState, Command, CommandBox, Continuation, IBox3, Interval, Limits, Motion, Real, Secondary, Vec3,
+    Agent, AgentState, Command, CommandBox, Continuation, ExecutionError, IBox3, Interval, Limits, Motion, Real,
+    Secondary, Vec3,
 };
 
 /// What kinds of secondary a problem may contain.
@@ -35,11 +36,13 @@ pub enum Truth {
         points: Vec<Waypoint>,
         tolerance: Real,
     },
-    /// A random or cooperative mover; with `brakes_after`, it brakes after its shared step.
+    /// A random or cooperative mover; with `brakes_after`, it brakes after its shared step;
+    /// a cooperative one executes its commands within `execution` (`truth`'s sampler).
     Random {
         mover: RandomMover,
         shared: Option<Command>,
         brakes_after: bool,
+        execution: ExecutionError,
     },
 }
 
@@ -182,7 +185,8 @@ fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real) 
                 let mut within = |i: Interval| uniform(rng, wide(i.lo), wide(i.hi));
                 Command::new(within(u.speed), within(u.yaw), within(u.pitch))
             });
-            Truth::Random { mover, shared, brakes_after: shared.is_some() && rng.below(2) == 0 }
+            let brakes_after = shared.is_some() && rng.below(2) == 0;
+            Truth::Random { mover, shared, brakes_after, execution: ExecutionError::ZERO }
         }
     };
     (truth, radius)
@@ -198,9 +202,12 @@ impl Truth {
             }
             Truth::Path { points, tolerance } => Motion::Waypoints(Waypoints::new(points, *tolerance).unwrap()),
             Truth::Random { mover, shared: None, .. } => Motion::Random(*mover),
-            Truth::Random { mover, shared, brakes_after } => {
-                Motion::Cooperative(Cooperative { mover: *mover, shared: *shared, brakes_after: *brakes_after })
-            }
+            Truth::Random { mover, shared, brakes_after, execution } => Motion::Cooperative(Cooperative {
+                mover: *mover,
+                shared: *shared,
+                brakes_after: *brakes_after,
+                execution: *execution,
+            }),
         }
     }
 }

@@ -8,7 +8,8 @@ use super::problem::Truth;
 use super::rng::Rng;
 use super::wide;
 use intervade::secondary::Waypoint;
-use intervade::{Command, IBox3, Interval, Vec3};
+use intervade::{Command, ExecutionError, IBox3, Interval, Vec3};
+use std::f64::consts::FRAC_PI_2;
 use std::ops::{Add, Mul, Sub};
 
 /// A point or vector of the checker, in `f64`.
@@ -138,7 +139,7 @@ impl Truth {
                     .collect();
                 Sampled::Path(segs)
             }
-            Truth::Random { mover, shared, brakes_after } => {
+            Truth::Random { mover, shared, brakes_after, execution } => {
                 let l = &mover.limits;
                 let (speed_min, speed_max) = (wide(l.speed_min), wide(l.speed_max));
                 let (accel_max, yaw_rate_max) = (wide(l.accel_max), wide(l.yaw_rate_max));
@@ -158,6 +159,11 @@ impl Truth {
                 let dt = wide(mover.dt);
                 let mut segs = Vec::new();
                 let mut k = 0;
+                // Executed within a declared error: its commands `delay` late, errors on top.
+                let executed = !execution.is_zero();
+                let before = velocity_of(speed, yaw, pitch);
+                let delay = if executed { rng.range(0.0, wide(execution.delay)) } else { 0.0 };
+                let mut commands = Vec::new();
                 while (k as f64) * dt < horizon {
                     (speed, yaw, pitch) = match (k, shared) {
                         (0, Some(c)) => (wide(c.speed), wide(c.yaw), wide(c.pitch)),
@@ -169,16 +175,73 @@ impl Truth {
                             (pitch + rng.range(-1.0, 1.0) * pitch_rate_max * dt).clamp(-pitch_max, pitch_max),
                         ),
                     };
+                    if executed {
+                        commands.push((speed, yaw, pitch));
+                        k += 1;
+                        continue;
+                    }
                     let (t0, t1) = (k as f64 * dt, ((k + 1) as f64 * dt).min(horizon));
                     let v = velocity_of(speed, yaw, pitch);
                     segs.push(Segment { t0, t1, p0: p, v });
                     p = p + v * (t1 - t0);
                     k += 1;
                 }
+                if executed {
+                    return Sampled::Path(executed_path(rng, p, before, &commands, (dt, delay, horizon), execution));
+                }
                 Sampled::Path(segs)
             }
         }
     }
+}
+
+/// A random unit vector.
+pub fn unit(rng: &mut Rng) -> P3 {
+    loop {
+        let v = P3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+        if v.norm() > 1e-3 && v.norm() <= 1.0 {
+            return v * (1.0 / v.norm());
+        }
+    }
+}
+
+/// An execution from `p` within the declared error `e` of step-wise commands (speed, yaw,
+/// pitch) `dt` long: velocity `before` over the delay, then the commands `delay` late, with
+/// speed and heading errors constant on random pieces (speed `>= 0`, pitch within ±π/2),
+/// and a tube deviation `a + t·b`, `|a| <= e.position`, `|b| <= e.position_rate`, on top.
+pub fn executed_path(
+    rng: &mut Rng,
+    p: P3,
+    before: P3,
+    commands: &[(f64, f64, f64)],
+    (dt, delay, horizon): (f64, f64, f64),
+    e: &ExecutionError,
+) -> Vec<Segment> {
+    let delay = delay.min(horizon);
+    let mut cuts = vec![0.0, delay, horizon];
+    cuts.extend((1..commands.len()).map(|k| delay + k as f64 * dt).filter(|&t| t < horizon));
+    cuts.extend((0..rng.below(4)).map(|_| rng.uniform(0.0, horizon)));
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    let a = unit(rng) * rng.range(0.0, wide(e.position));
+    let b = unit(rng) * rng.range(0.0, wide(e.position_rate));
+    let (mut at, mut path) = (p, Vec::new());
+    for w in cuts.windows(2).filter(|w| w[1] > w[0]) {
+        let (t0, t1) = (w[0], w[1]);
+        let v = if t1 <= delay {
+            before
+        } else {
+            let k = (((0.5 * (t0 + t1) - delay) / dt).floor().max(0.0) as usize).min(commands.len() - 1);
+            let (speed, yaw, pitch) = commands[k];
+            let mut err = |x: f64| rng.range(-x, x);
+            let speed = (speed + err(wide(e.speed))).max(0.0);
+            let (yaw, pitch) = (yaw + err(wide(e.heading)), pitch + err(wide(e.heading)));
+            velocity_of(speed, yaw, pitch.clamp(-FRAC_PI_2, FRAC_PI_2))
+        };
+        path.push(Segment { t0, t1, p0: at + a + b * t0, v: v + b });
+        at = at + v * (t1 - t0);
+    }
+    path
 }
 
 /// Smallest `|dp + t·dv|` for `t` in `[0, duration]`.
