@@ -41,10 +41,11 @@ def test_small_swap_bisect_measured_bound_no_contact_no_violation(model: str) ->
     result = run(parse({**SMALL[model], "method": "bisect"}))
     m = result.metrics
     assert (m["collisions"], m["violations"]) == (0, 0), m["episodes"]
-    assert m["inflation"] > 0.0 and m["proved_free"] > 0.9
+    tube = m["declared_execution"]["position"]
+    assert tube > 0.0 and m["proved_free"] > 0.9
     # They met: the least distance came within reach of a contact.
     radius = MODELS[model]().radius
-    kept = 2 * radius + 2 * m["inflation"] + 0.1
+    kept = 2 * radius + 2 * tube + 0.1
     assert m["min_separation"] * 2 * radius < 1.5 * kept
     # They moved toward their goals on the engine's dynamics (one may still be detouring).
     start = np.linalg.norm(result.layout.starts[: m["robots"]] - result.layout.goals[: m["robots"]], axis=1)
@@ -130,10 +131,13 @@ def test_declared_bound_adapter() -> None:
     base = SwarmConfig(dt=0.125, horizon=0.75)
     bound = {"delay": 0.05, "speed": 0.2, "heading": 0.3, "position": 0.04, "position_rate": 0.1}
     one, two = declared_config(base, bound, 1.0, 0.5), declared_config(base, bound, 2.0, 0.5)
-    assert one.inflation == pytest.approx(0.04 + 0.1 * 0.75 + 0.05 * 2 * 0.5)
-    assert two.inflation == pytest.approx(2 * one.inflation)
+    # The tube goes to the core; the rest is inside the measured tube already.
+    tube = {"delay": 0.0, "speed": 0.0, "heading": 0.0, "position": 0.04, "position_rate": 0.1}
+    assert one.config.interval["execution"] == pytest.approx(tube) == one.execution
+    assert two.config.interval["execution"] == pytest.approx({k: 2 * v for k, v in tube.items()})
+    assert one.config.replace(interval={"execution": dict.fromkeys(tube, 0.0)}) == base
     assert one.intruder_limits.speed_max == pytest.approx(0.7)
-    assert declared_config(base, bound, 0.0, 0.5).inflation == 0.0
+    assert declared_config(base, bound, 0.0, 0.5).config == base
     with pytest.raises(PhysicsError) as e:
         declared_config(base, {**bound, "position": -1.0}, 1.0, 0.5)
     assert e.value.field == "bound.position"

@@ -221,7 +221,13 @@ impl Robot {
         }
         let preferred = match c.interval.preference {
             Preference::Goal => view.preferred,
-            Preference::Orca => clamp_velocity(agent, crate::orca::velocity(view, c.interval.buffer), c.dt),
+            // ORCA proposes for bodies as large as the proof will keep them: each grown by its
+            // declared tracking tube over the horizon (a choice, not a proof: 0 changes nothing).
+            Preference::Orca => {
+                let e = &c.interval.execution;
+                let tube = e.position + e.position_rate * c.horizon;
+                clamp_velocity(agent, crate::orca::velocity(view, c.interval.buffer + tube), c.dt)
+            }
         };
         let anticipate = c.anticipates();
         let look_ahead = anticipate.then(|| Anticipation::new(view));

@@ -78,7 +78,7 @@ def run(spec: Spec, bound: Optional[Dict[str, Any]] = None, world_hook=None) -> 
     n, robots = len(lay.starts), lay.robots
     swarm = Swarm(config)
     commands = np.column_stack([np.zeros(n), lay.yaws, np.zeros(n)])
-    ids = [swarm.add_agent(model.radius + declared.inflation, limits, Measured.exact(0.0, lay.starts[k], 0.0, lay.yaws[k], 0.0), goal=lay.goals[k]) for k in range(robots)]
+    ids = [swarm.add_agent(model.radius, limits, Measured.exact(0.0, lay.starts[k], 0.0, lay.yaws[k], 0.0), goal=lay.goals[k]) for k in range(robots)]
     sense = spec.sensing
     movers = [
         swarm.add_random_mover(model.radius, mover_state(0.0, lay.starts[k], np.zeros(3), sense, declared.intruder_limits.speed_max), declared.intruder_limits)
@@ -142,7 +142,7 @@ def run(spec: Spec, bound: Optional[Dict[str, Any]] = None, world_hook=None) -> 
         "bound_scale": spec.bound_scale,
         "buffer": spec.buffer,
         "bound": {k: bound[k] for k in ("delay", "speed", "heading", "position", "position_rate")},
-        "inflation": declared.inflation,
+        "declared_execution": declared.execution,
         "horizon": config.horizon,
         "sensing": asdict(sense),
         "effects": asdict(spec.effects),
