@@ -89,6 +89,18 @@ def test_accounting_catches_a_planted_violation() -> None:
     assert pushed["collisions"] >= 1 and pushed["violations"] >= 1, pushed["episodes"]
 
 
+def test_a_bound_below_the_truth_shows_up_as_violations() -> None:
+    """The negative control on the engine's dynamics: the quadrotor swap with nothing declared
+    and no buffer, under 300 ms of extra actuation delay (the truth far outside the declared
+    bound): robots touch while their proofs claim otherwise, and the accounting says so. With
+    the delay and no error declared but the swarm's buffer on, the margins absorb it."""
+    base = {"model": "quadrotor", "scenario": "swap", "method": "bisect", "bound_scale": 0.0, "effects": {"delay": 0.3}}
+    under = run(parse({**base, "buffer": 0.0})).metrics
+    assert under["violations"] >= 1 and under["collisions"] >= under["violations"], under["episodes"]
+    buffered = run(parse(base)).metrics
+    assert (buffered["collisions"], buffered["violations"]) == (0, 0), buffered["episodes"]
+
+
 def test_accounting_rules() -> None:
     """The least distance of two linear motions is the node accounting's; a contact is a
     violation only when a decision in force, within its horizon, covers the pair."""
