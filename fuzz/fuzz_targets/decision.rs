@@ -13,7 +13,7 @@ use bytes::Bytes;
 use intervade::collision::MAX_PIECES;
 use intervade::secondary::{ConstantVelocity, Cooperative, Motion, Obstacle, RandomMover, SensedState};
 use intervade::{
-    decide, AgentState, Command, CommandBox, Config, Decision, IBox3, Interval, Limits, Method, Secondary, Vec3,
+    decide, AgentState, Command, CommandBox, Config, Decision, ExecutionError, IBox3, Interval, Limits, Method, Secondary, Vec3,
     Workspace,
 };
 use libfuzzer_sys::fuzz_target;
@@ -46,6 +46,14 @@ fn sensed(b: &mut Bytes) -> SensedState {
     SensedState { position: ibox(b), speed: interval(b), yaw: interval(b), pitch: interval(b) }
 }
 
+/// Exact execution half the time (the common case), else any five numbers (NaN, negative...).
+fn execution(b: &mut Bytes) -> ExecutionError {
+    if b.byte() % 2 == 0 {
+        return ExecutionError::ZERO;
+    }
+    ExecutionError { delay: b.real(), speed: b.real(), heading: b.real(), position: b.real(), position_rate: b.real() }
+}
+
 fn secondary(b: &mut Bytes, dt: f64) -> Option<Secondary<'static>> {
     let motion = match b.byte() % 5 {
         0 => Motion::Static(Obstacle::Point(vec3(b))),
@@ -55,7 +63,8 @@ fn secondary(b: &mut Bytes, dt: f64) -> Option<Secondary<'static>> {
         _ => {
             let mover = RandomMover { state: sensed(b), limits: limits(b), dt };
             let shared = (b.byte() % 2 == 0).then(|| Command::new(b.real(), b.real(), b.real()));
-            Motion::Cooperative(Cooperative { mover, shared, brakes_after: b.byte() % 2 == 0 })
+            let brakes_after = b.byte() % 2 == 0;
+            Motion::Cooperative(Cooperative { mover, shared, brakes_after, execution: execution(b) })
         }
     };
     Secondary::new(motion, b.real()).ok()
@@ -74,6 +83,7 @@ fuzz_target!(|data: &[u8]| {
     config.time.max_slices = usize::from(b.byte() % 40);
     config.grid = usize::from(b.byte() % 20);
     config.refine = b.byte() % 2 == 0;
+    config.execution = execution(&mut b);
     let state = AgentState { position: vec3(&mut b), speed: b.real(), yaw: b.real(), pitch: b.real() };
     let agent = intervade::Agent { state, limits: limits(&mut b), radius: b.real() };
     let preferred = Command::new(b.real(), b.real(), b.real());

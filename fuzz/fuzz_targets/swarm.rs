@@ -8,7 +8,7 @@ mod bytes;
 
 use bytes::Bytes;
 use intervade::secondary::{Obstacle as Shape, SensedState};
-use intervade::{Command, Continuation, IBox3, Interval, Limits, Vec3};
+use intervade::{Command, Continuation, ExecutionError, IBox3, Interval, Limits, Vec3};
 use intervade_swarm::{holonomic, Measured, Message, Mover, MoverMotion, Obstacle, Robot, Surroundings, Swarm, SwarmConfig, Target};
 use libfuzzer_sys::fuzz_target;
 
@@ -50,7 +50,8 @@ fuzz_target!(|data: &[u8]| {
                 let command = (b.byte() % 2 == 0).then(|| Command::new(b.real(), b.real(), b.real()));
                 let continuation = if b.byte() % 2 == 0 { Continuation::Hold } else { Continuation::Brake };
                 let state = measured(&mut b);
-                messages.push(Message { id, priority: u64::from(b.byte()), radius: b.real(), limits: limits(&mut b), state, command, continuation });
+                let execution = ExecutionError { delay: b.real(), speed: b.real(), heading: b.real(), position: b.real(), position_rate: b.real() };
+                messages.push(Message { id, priority: u64::from(b.byte()), radius: b.real(), limits: limits(&mut b), state, command, continuation, execution });
             }
             1 => {
                 let motion = MoverMotion::Random { state: measured(&mut b), limits: limits(&mut b) };
