@@ -19,7 +19,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
-from typing import List
+from typing import List, Tuple
 
 import pytest
 
@@ -30,6 +30,7 @@ from intervade.node import (
     FleetRun,
     Inbox,
     MemoryBus,
+    MemoryLink,
     NodeError,
     NodeLog,
     NodeSettings,
@@ -85,6 +86,15 @@ def announce(id: int, stamp: float) -> iv.Message:
     return Swap(robots=4).robot(id).announce(iv.Measured.exact(stamp, (float(id), 0.0, 0.0)))
 
 
+def node_zero_and_a_link(robots: int) -> Tuple[RobotNode, MemoryLink]:
+    """Robot 0 of a swap of `robots` on a memory bus without faults, and another link on it
+    (standing for the others)."""
+    bus = MemoryBus()
+    swap = Swap(robots=robots)
+    settings, _ = FleetRun().node(swap, 0)
+    return RobotNode(swap.robot(0), robots, swap.start(0), 0.0, Faulty(bus.join(), Faults(), 1), settings), bus.join()
+
+
 def test_the_execution_error_goes_through_the_wire_and_its_absence_reads_as_zero() -> None:
     """The twin of crates/intervade-node/tests/codec.rs."""
     bound = {"delay": 0.05, "speed": 0.2, "heading": 0.1, "position": 0.03, "position_rate": 0.1}
@@ -118,11 +128,7 @@ def test_a_message_goes_through_the_wire_unchanged_and_garbage_is_counted() -> N
     with pytest.raises(NodeError, match="radius"):
         decode(encode(m).replace(b'"radius":0.4', b'"radius":-0.4'))
     # A node counts what does not decode and goes on.
-    bus = MemoryBus()
-    swap = Swap(robots=2)
-    settings, _ = FleetRun().node(swap, 0)
-    node = RobotNode(swap.robot(0), 2, swap.start(0), 0.0, Faulty(bus.join(), Faults(), 1), settings)
-    other = bus.join()
+    node, other = node_zero_and_a_link(2)
     other.send(b"not json")
     other.send(encode(announce(1, 0.0)))
     node.hear(0.0)
@@ -130,11 +136,7 @@ def test_a_message_goes_through_the_wire_unchanged_and_garbage_is_counted() -> N
 
 
 def test_a_node_stays_at_rest_until_it_has_heard_from_everyone() -> None:
-    bus = MemoryBus()
-    swap = Swap(robots=3)
-    settings, _ = FleetRun().node(swap, 0)
-    node = RobotNode(swap.robot(0), 3, swap.start(0), 0.0, Faulty(bus.join(), Faults(), 1), settings)
-    other = bus.join()
+    node, other = node_zero_and_a_link(3)
     other.send(encode(announce(1, 0.0)))
     assert node.decide(0.125) is None and node.body.path[-1].velocity == (0.0, 0.0, 0.0)
     other.send(encode(announce(2, 0.1)))
@@ -145,11 +147,7 @@ def test_a_node_stays_at_rest_until_it_has_heard_from_everyone() -> None:
 def test_a_decision_that_expired_while_it_was_made_is_neither_applied_nor_sent() -> None:
     # The ROS robot's deadline (ros/intervade_ros/scripts/robot_node): a command that could not
     # reach the body within its actuation bound is dropped, and the next try goes through.
-    bus = MemoryBus()
-    swap = Swap(robots=2)
-    settings, _ = FleetRun().node(swap, 0)
-    node = RobotNode(swap.robot(0), 2, swap.start(0), 0.0, Faulty(bus.join(), Faults(), 1), settings)
-    other = bus.join()
+    node, other = node_zero_and_a_link(2)
     other.send(encode(announce(1, 0.0)))
     asked = []
     assert node.decide(0.125, expired=lambda: not asked.append(True)) is None and asked == [True]

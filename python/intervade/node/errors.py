@@ -3,14 +3,9 @@
 
 from __future__ import annotations
 
-from intervade import IntervadeError
+from intervade.field_error import FieldError
 
 
-class NodeError(IntervadeError):
+class NodeError(FieldError):
     """What went wrong, and where: `field` (`node.clock_offset`, `zenoh.open`, ...) and
     `reason`; its text is "field: reason"."""
-
-    def __init__(self, field: str, reason: object) -> None:
-        super().__init__(f"{field}: {reason}")
-        self.field = field
-        self.reason = str(reason)

@@ -2,14 +2,9 @@
 
 from __future__ import annotations
 
-from intervade import IntervadeError
+from intervade.field_error import FieldError
 
 
-class PhysicsError(IntervadeError):
+class PhysicsError(FieldError):
     """Bad input to the physics world: `field` (`scenario.robots`, `wind.force`, ...) and
     `reason`; its text is "field: reason"."""
-
-    def __init__(self, field: str, reason: object) -> None:
-        super().__init__(f"{field}: {reason}")
-        self.field = field
-        self.reason = str(reason)
