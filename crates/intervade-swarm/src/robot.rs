@@ -73,6 +73,7 @@ impl Robot {
     pub fn new(id: Id, radius: f64, limits: Limits, target: Target, config: SwarmConfig) -> Result<Self, SwarmError> {
         config.validate()?;
         crate::config_check::body("", radius, Some(&limits))?;
+        config.core().check_stop(&limits).map_err(|e| SwarmError::core("", e))?;
         check_target(&target)?;
         Ok(Self { id, radius, limits, target, config })
     }

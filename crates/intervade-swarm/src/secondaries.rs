@@ -11,7 +11,7 @@ use crate::near::box_distance;
 use crate::seen::{message_state, relative_path, Source};
 use crate::view::View;
 use intervade::secondary::{ConstantVelocity, Cooperative, Motion, RandomMover, Waypoint, Waypoints};
-use intervade::{Command, Continuation, Secondary};
+use intervade::{Command, Secondary};
 
 /// How a decision at `now` of an agent of `priority` and `id` takes a neighbour's message.
 pub(crate) fn model_of(m: &Message, now: f64, priority: u64, id: u64, assume_yield: bool) -> Model {
@@ -72,7 +72,7 @@ pub(crate) fn secondaries<'p>(
                 let m = &view.messages[m];
                 let mover = RandomMover { state: message_state(m, view.now), limits: m.limits, dt: c.dt };
                 let model = model_of(m, view.now, priority, view.id, assume_yield);
-                let brakes_after = m.continuation == Continuation::Brake;
+                let brakes_after = m.continuation.brakes();
                 // Its declared execution error widens every model of it (a stale one, random,
                 // too: its body may run past its limits by it).
                 let execution = m.execution;

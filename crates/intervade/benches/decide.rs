@@ -25,7 +25,7 @@ fn bench(c: &mut Criterion) {
 
     let u = agent.admissible(DT).unwrap();
     let prepared = secs[0].prepare(config.horizon).unwrap();
-    let motion = PrimaryMotion { position: Vec3::ZERO, velocity: u.velocity_enclosure(), then: None };
+    let motion = PrimaryMotion { position: Vec3::ZERO, velocity: u.velocity_enclosure(), then: None, rest_after: None };
     c.bench_function("inclusion test (interval, U vs one random mover)", |b| {
         b.iter(|| test_motion_secondary(black_box(&motion), &prepared, 1.0, DT, config.time))
     });

@@ -15,7 +15,9 @@ pub mod model;
 pub mod real;
 pub mod secondary;
 
-pub use decide::{decide, decide_with, Config, Continuation, Decision, Fallback, Method, Strategy, Workspace};
+pub use decide::{
+    decide, decide_with, stop_horizon, Config, Continuation, Decision, Fallback, Method, Strategy, Workspace,
+};
 pub use error::Error;
 pub use interval::{IBox3, Inclusion, Interval};
 pub use model::{Agent, AgentState, Command, CommandBox, ExecutionError, Limits, Sector, Vec3};

@@ -42,7 +42,8 @@ pub fn evaluate(case: &Case) -> Evaluated {
 pub fn interval_verdict(primary: &Sector, secondary: &Sector) -> Result<Inclusion, intervade::Error> {
     let velocities =
         |s: &Sector| CommandBox::new(s.range.scale(1.0 / STEP), s.yaw, s.pitch).map(|b| b.velocity_enclosure());
-    let motion = PrimaryMotion { position: primary.origin, velocity: velocities(primary)?, then: None };
+    let motion =
+        PrimaryMotion { position: primary.origin, velocity: velocities(primary)?, then: None, rest_after: None };
     let cv = ConstantVelocity { position: IBox3::point(secondary.origin), velocity: velocities(secondary)? };
     let prepared = Secondary::new(Motion::ConstantVelocity(cv), 0.0)?.prepare(STEP)?;
     Ok(test_motion_secondary(&motion, &prepared, 0.0, STEP, TimeBisection { max_slices: MAX_SLICES }))

@@ -96,6 +96,20 @@ pub enum Continuation {
     /// neighbours that brake too (`Cooperative::brakes_after`), a horizon of
     /// `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
     Brake,
+    /// Passive safety: brakes after the step as under `Brake`, down to rest (the agent's
+    /// `speed_min` must be 0), and each test ends when every command of its box is at rest
+    /// (`PrimaryMotion::rest_after`), except against a braking neighbour, which is kept clear
+    /// of over the whole horizon. The horizon is lifted to the longest stop, and the fallback
+    /// must be `Brake`: it continues the last proved stop (`docs/guarantee.md`, "Passive
+    /// safety").
+    Stop,
+}
+
+impl Continuation {
+    /// Whether the primary brakes after its step (`Brake` or `Stop`).
+    pub fn brakes(self) -> bool {
+        matches!(self, Continuation::Brake | Continuation::Stop)
+    }
 }
 
 /// Settings of a decision.
@@ -190,6 +204,12 @@ impl Config {
         }
         if self.grid == 0 || self.grid > 16 {
             return Err(Error::new("config.grid", "must be within 1..=16"));
+        }
+        if self.continuation == Continuation::Stop && self.fallback != Fallback::Brake {
+            return Err(Error::new(
+                "config.fallback",
+                "must be brake under continuation stop: the fallback continues the last proved stop",
+            ));
         }
         self.execution.validate()
     }

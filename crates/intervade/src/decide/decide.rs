@@ -4,8 +4,9 @@ use super::candidates::{braking, for_each_box_candidate, for_each_paving_candida
 use super::fallback::most_clear;
 use super::fast_path::cull_and_try;
 use super::problem::Problem;
+use super::stop::check_stop;
 use super::strategy_cost::{builtin_cost, CostContext};
-use super::{Buffers, Config, Continuation, Decision, Fallback, Method, SecondaryResult};
+use super::{Buffers, Config, Decision, Fallback, Method, SecondaryResult};
 use crate::collision::{bisect_pieces, pave, seed_collision_box, Active, Pieces};
 use crate::error::{finite, yaw, Error};
 use crate::inclusion::BrakingMemo;
@@ -39,6 +40,7 @@ pub fn decide_with<'s>(
 ) -> Result<Decision, Error> {
     config.validate()?;
     agent.validate()?;
+    check_stop(&agent.limits, config)?;
     finite("preferred.speed", preferred.speed)?;
     yaw("preferred.yaw", preferred.yaw)?;
     finite("preferred.pitch", preferred.pitch)?;
@@ -86,7 +88,7 @@ pub fn decide_with<'s>(
     for p in buffers.prepared[..n].iter_mut().flatten() {
         p.cache_slices(config.horizon);
     }
-    let mut braking_memo = (config.continuation == Continuation::Brake).then(BrakingMemo::new);
+    let mut braking_memo = config.continuation.brakes().then(BrakingMemo::new);
     let mut problem = Problem::new(agent, config, &u, &buffers.prepared[..n], braking_memo.as_mut());
     problem.tests = fast.tests;
     let mut best: Option<(Real, Command)> = None;

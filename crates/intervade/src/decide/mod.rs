@@ -10,6 +10,7 @@ mod fallback;
 mod fast_path;
 mod paving_tests;
 mod problem;
+mod stop;
 mod strategy_cost;
 mod workspace;
 
@@ -18,4 +19,5 @@ pub use config::{Config, Continuation, Fallback, Method, Strategy, MAX_BOXES, MA
 pub use decide::{decide, decide_with};
 pub use decision::{Decision, SecondaryResult};
 pub use problem::{primary_motion, primary_reach};
+pub use stop::stop_horizon;
 pub use workspace::{Buffers, Workspace};

@@ -33,7 +33,9 @@ impl PavingTests for Problem<'_, '_> {
         let motion = self.commanded_motion(b);
         (0..self.secondaries.len()).filter(|&j| active.contains(j)).any(|j| {
             let Some(s) = &self.secondaries[j] else { return false };
-            certain_collision(&motion, b, s, self.reach_lower(s), self.horizon)
+            // Under `Continuation::Stop` a contact once at rest does not count against a box.
+            let horizon = motion.test_horizon(self.horizon, s.brakes());
+            certain_collision(&motion, b, s, self.reach_lower(s), horizon)
         })
     }
 

@@ -21,9 +21,18 @@ pub fn primary_motion(agent: &Agent, b: &CommandBox, config: &Config) -> Primary
     let b = &executed(b, &config.execution);
     let direction = direction_enclosure(b.yaw, b.pitch);
     let p = agent.state.position;
-    let then =
-        (config.continuation == Continuation::Brake).then(|| braking_path(p, &agent.limits, b, direction, config.dt));
-    PrimaryMotion { position: p, velocity: direction.mul_interval(b.speed), then }
+    let then = config.continuation.brakes().then(|| braking_path(p, &agent.limits, b, direction, config.dt));
+    let rest_after = rest_after(config, then.as_ref());
+    PrimaryMotion { position: p, velocity: direction.mul_interval(b.speed), then, rest_after }
+}
+
+/// Under `Continuation::Stop`, when the body is at rest on `then` (the braking path of an
+/// executed box): its rest time, `delay` later (the body follows the command that late;
+/// rounded up).
+fn rest_after(config: &Config, then: Option<&BrakingPath>) -> Option<Real> {
+    let path = then.filter(|_| config.continuation == Continuation::Stop)?;
+    let delay = config.execution.delay;
+    Some(if delay > 0.0 { up(path.rest_time() + delay) } else { path.rest_time() })
 }
 
 /// The contact distance the tests of [`primary_motion`] of box `b` use against a secondary
@@ -50,7 +59,7 @@ pub(crate) fn executed(b: &CommandBox, e: &ExecutionError) -> CommandBox {
 /// the execution is exact (then no distance changes, bit for bit).
 pub(crate) fn execution_inflation(agent: &Agent, config: &Config, speed_hi: Real) -> Option<Real> {
     let e = &config.execution;
-    let brakes = config.continuation == Continuation::Brake;
+    let brakes = config.continuation.brakes();
     (!e.is_zero()).then(|| e.inflation(agent.state.speed, speed_hi, config.horizon, brakes))
 }
 
@@ -72,8 +81,12 @@ pub(crate) struct Problem<'a, 's> {
     margin: Real,
     pub(crate) horizon: Real,
     time: TimeBisection,
-    /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`).
+    /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`
+    /// or `Stop`).
     braking: Option<(Real, Limits)>,
+    /// The configuration's continuation and execution error, which set when a box's commands
+    /// are at rest (`Continuation::Stop`).
+    config: Config,
     pub(crate) secondaries: &'a [Option<Prepared<'s>>],
     /// `U`: its tests are the ones a decision reports.
     admissible: CommandBox,
@@ -108,7 +121,8 @@ impl<'a, 's> Problem<'a, 's> {
             margin: config.margin,
             horizon: config.horizon,
             time: config.time,
-            braking: (config.continuation == Continuation::Brake).then_some((config.dt, agent.limits)),
+            braking: config.continuation.brakes().then_some((config.dt, agent.limits)),
+            config: *config,
             secondaries,
             admissible: *admissible,
             tests: 0,
@@ -156,14 +170,12 @@ impl<'a, 's> Problem<'a, 's> {
     /// executed one, so no box it drops could have been proved free.
     pub(crate) fn commanded_motion(&mut self, b: &CommandBox) -> PrimaryMotion {
         let direction = self.direction(b);
-        PrimaryMotion {
-            position: self.position,
-            velocity: direction.mul_interval(b.speed),
-            then: self.then(b, direction),
-        }
+        let then = self.then(b, direction);
+        let rest_after = rest_after(&self.config, then.as_ref());
+        PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then, rest_after }
     }
 
-    /// The braking path of box `b` (heading `direction`), under `Continuation::Brake`.
+    /// The braking path of box `b` (heading `direction`), under `Continuation::Brake` or `Stop`.
     pub(crate) fn then(&self, b: &CommandBox, direction: IBox3) -> Option<BrakingPath> {
         self.braking.map(|(hold, limits)| braking_path(self.position, &limits, b, direction, hold))
     }
@@ -231,7 +243,9 @@ impl<'a, 's> Problem<'a, 's> {
         let b = executed(&CommandBox::point(*c), &self.execution);
         let direction = direction_enclosure(b.yaw, b.pitch);
         let then = self.then(&b, direction);
-        let motion = PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then };
+        let rest_after = rest_after(&self.config, then.as_ref());
+        let motion =
+            PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then, rest_after };
         let mut least = Real::INFINITY;
         let chosen = self.secondaries.iter().enumerate().filter(|&(j, _)| which(j));
         for s in chosen.filter_map(|(_, s)| s.as_ref()) {

@@ -47,6 +47,30 @@ pub struct PrimaryMotion {
     /// After its step the primary follows this path (`Continuation::Brake`); `None`: it
     /// holds `v(c)` over the whole horizon.
     pub then: Option<BrakingPath>,
+    /// `Continuation::Stop`: a time from which every command of the box has the primary at
+    /// rest. A test ends there, except against a braking neighbour (`Prepared::brakes`): a
+    /// contact after it finds the primary still, which passive safety allows
+    /// (`docs/guarantee.md`, "Passive safety"). `None`: tests run over the whole horizon.
+    pub rest_after: Option<Real>,
+}
+
+impl PrimaryMotion {
+    /// Whether a test against `s` need not look at times from `t0` on: the primary is at rest
+    /// there and `s` is not a braking neighbour.
+    #[inline]
+    pub(crate) fn rests_from(&self, t0: Real, s: &Prepared) -> bool {
+        self.rest_after.is_some_and(|r| t0 >= r) && !s.brakes()
+    }
+
+    /// The part of `[0, horizon]` a test against a secondary must look at: up to the rest
+    /// time, unless the secondary is a braking neighbour (`braking`).
+    #[inline]
+    pub(crate) fn test_horizon(&self, horizon: Real, braking: bool) -> Real {
+        match self.rest_after {
+            Some(r) if !braking => horizon.min(r),
+            _ => horizon,
+        }
+    }
 }
 
 /// Outcome of one slice.
@@ -139,6 +163,9 @@ fn bisect_time_within<const N: usize>(
     while len > 0 {
         len -= 1;
         let (t0, t1, node) = stack[len];
+        if primary.rests_from(t0, secondary) {
+            continue;
+        }
         evaluations += 1;
         match slice(primary, secondary, reach2_up, reach2_down, (t0, t1, node), memo) {
             Slice::Free => {}
@@ -184,6 +211,9 @@ pub fn clearance_motion_secondary(
     for i in 0..n {
         let t0 = horizon * i as Real / n as Real;
         let t1 = horizon * (i + 1) as Real / n as Real;
+        if primary.rests_from(t0, secondary) {
+            break;
+        }
         best = best.min(slice_distance_lower(primary, secondary, t0, t1));
     }
     best - reach
@@ -370,7 +400,8 @@ mod tests {
         use crate::interval::IBox3;
         use crate::model::Vec3;
         use crate::secondary::Secondary;
-        let primary = super::PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::ZERO, then: None };
+        let primary =
+            super::PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::ZERO, then: None, rest_after: None };
         let s = Secondary::sphere(Vec3::new(1.0, 0.0, 0.0), 0.0).unwrap().prepare(horizon).unwrap();
         let budget = super::TimeBisection { max_slices: super::MAX_SLICES };
         let (inclusion, evaluations) =

@@ -47,7 +47,7 @@ pub(crate) fn test_along_path(
         return Inclusion::Undecided;
     };
     let Ok(obstacle) = obstacle.prepare(longest) else { return Inclusion::Undecided };
-    let unit_speed = PrimaryMotion { position: primary.position, velocity: direction, then: None };
+    let unit_speed = PrimaryMotion { position: primary.position, velocity: direction, then: None, rest_after: None };
     match test_motion_secondary(&unit_speed, &obstacle, reach, longest, budget) {
         Inclusion::Free => Inclusion::Free,
         _ => Inclusion::Undecided,
@@ -73,7 +73,8 @@ mod tests {
             pitch: Interval::point(0.0),
         };
         let direction = direction_enclosure(b.yaw, b.pitch);
-        let primary = PrimaryMotion { position: Vec3::ZERO, velocity: b.velocity_enclosure(), then: None };
+        let primary =
+            PrimaryMotion { position: Vec3::ZERO, velocity: b.velocity_enclosure(), then: None, rest_after: None };
         let pillar = Secondary::sphere(Vec3::new(1.0, 1.2, 0.0), 0.3).unwrap().prepare(1.0).unwrap();
         let budget = TimeBisection::default();
         assert_eq!(test_motion_secondary(&primary, &pillar, 0.8, 1.0, budget), Inclusion::Undecided);

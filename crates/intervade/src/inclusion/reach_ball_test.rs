@@ -65,7 +65,7 @@ mod tests {
             let d = IBox3::point(v);
             BrakingPath::new(IBox3::point(Vec3::ZERO), d, Interval::point(1.0), 0.5, 1.0, 0.0)
         });
-        let primary = PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::point(v), then };
+        let primary = PrimaryMotion { position: Vec3::ZERO, velocity: IBox3::point(v), then, rest_after: None };
         let ball = ReachBall { position: IBox3::point(Vec3::new(x, 0.0, 0.0)), speed: 1.0 };
         free_of_reach_ball(&primary, &ball, 1.0, 1.0)
     }

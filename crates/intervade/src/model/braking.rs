@@ -56,6 +56,16 @@ impl BrakingPath {
         path
     }
 
+    /// An upper bound of the time from which every speed of the box is at `speed_min`:
+    /// `hold + (s_hi − s_min)/a` rounded up, since step-wise braking is at or below continuous
+    /// braking from `s_hi` (module comment). Infinite when the path never brakes (`a <= 0`).
+    pub fn rest_time(&self) -> Real {
+        if self.accel <= 0.0 && self.speed.hi > self.speed_min {
+            return Real::INFINITY;
+        }
+        up(self.hold + self.stops[1].hi)
+    }
+
     /// Positions over `[t0, t1]` (`0 <= t0 <= t1`).
     pub fn enclose(&self, t0: Real, t1: Real) -> Affine {
         self.enclose_along(&self.along(t0, t1))

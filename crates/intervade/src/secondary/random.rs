@@ -14,7 +14,7 @@ use crate::model::{validate_interval, Limits, Vec3};
 use crate::real::{floor, fma, Real, FRAC_PI_2};
 
 /// Steps of growth kept one by one; a longer horizon folds the rest into the last one.
-pub const MAX_STEPS: usize = 8;
+pub const MAX_STEPS: usize = 16;
 
 /// Most steps a horizon may span (a bound far past any use, that keeps step counts exact).
 const MAX_HORIZON_STEPS: usize = 1 << 20;

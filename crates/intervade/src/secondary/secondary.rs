@@ -107,6 +107,12 @@ impl<'a> Secondary<'a> {
         }
     }
 
+    /// Whether it is a cooperative neighbour that brakes after its shared step: prepared as
+    /// its braking path ([`Prepared::brakes`]).
+    pub fn brakes(&self) -> bool {
+        matches!(&self.motion, Motion::Cooperative(c) if c.brakes_after && c.shared.is_some())
+    }
+
     /// For a random or cooperative mover, where its speed limit alone keeps it: what the
     /// broad phase and the fast path's first test use before (or instead of) preparing it.
     pub(crate) fn reach_ball(&self) -> Option<ReachBall> {
@@ -161,6 +167,13 @@ impl<'a> Secondary<'a> {
 }
 
 impl Prepared<'_> {
+    /// Whether it is a cooperative neighbour that brakes after its step (`brakes_after`):
+    /// the one secondary a test under `Continuation::Stop` keeps looking at once the primary
+    /// is at rest, since that neighbour's own proof assumed the primary's stop.
+    pub fn brakes(&self) -> bool {
+        matches!(self.motion, PreparedMotion::Braking(_))
+    }
+
     /// Positions over the slice `[t0, t1]`.
     #[inline]
     pub fn enclose(&self, t0: Real, t1: Real) -> Affine {

@@ -116,8 +116,37 @@ impl Problem {
         };
         let horizon = real(wide(dt) * steps as f64);
         let count = 1 + rng.below(4);
-        let truths = (0..count).map(|_| random_truth(rng, mix, origin, dt, horizon)).collect();
+        let truths = (0..count).map(|_| random_truth(rng, mix, origin, dt, horizon, 3.0)).collect();
         Problem { agent, dt, horizon, continuation, truths }
+    }
+
+    /// A random problem under `Continuation::Stop`: a primary that can rest (`speed_min` 0),
+    /// stops of 1 to about 40 steps (past the reach's `MAX_STEPS` kept steps), a horizon of
+    /// the longest stop or a little more, and secondaries as far as the stop reaches, mostly
+    /// random movers (and cooperative ones, half of them braking after their shared step).
+    pub fn random_stop(rng: &mut Rng) -> Problem {
+        let dt = uniform(rng, 0.05, 0.3);
+        let speed_max = rng.uniform(0.5, 2.5);
+        let stop_steps = rng.uniform(0.5, 40.0);
+        let mut l = limits(rng);
+        (l.speed_min, l.speed_max, l.accel_max) = (0.0, real(speed_max), real(speed_max / (stop_steps * wide(dt))));
+        let state = state_within(rng, Vec3::ZERO, &l);
+        let agent = Agent::new(state, l, uniform(rng, 0.05, 0.6)).unwrap();
+        let needed = wide(intervade::stop_horizon(&l, dt, &ExecutionError::ZERO));
+        let horizon = real(needed * rng.range(1.0, 1.3));
+        let reach = speed_max * wide(horizon);
+        let count = 1 + rng.below(4);
+        let truths = (0..count)
+            .map(|_| match rng.below(4) {
+                0 => random_truth(rng, Mix::All, Vec3::ZERO, dt, horizon, 3.0 + reach),
+                // A random or cooperative mover.
+                _ => {
+                    let k = 4 + rng.below(2);
+                    random_mover(rng, k, Vec3::ZERO, dt, 3.0 + 2.0 * reach)
+                }
+            })
+            .collect();
+        Problem { agent, dt, horizon, continuation: Continuation::Stop, truths }
     }
 
     pub fn secondaries(&self) -> Vec<Secondary<'_>> {
@@ -132,14 +161,15 @@ impl Problem {
     /// (the checker's f64 view of the same numbers: exact conversions).
     pub fn primary_path(&self, c: &Command) -> Vec<Segment> {
         let l = &self.agent.limits;
-        let brake = (self.continuation == Continuation::Brake).then(|| (wide(l.accel_max), wide(l.speed_min)));
+        let brake = self.continuation.brakes().then(|| (wide(l.accel_max), wide(l.speed_min)));
         primary_path(p3(self.agent.state.position), c, wide(self.dt), wide(self.horizon), brake)
     }
 }
 
-fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real) -> (Truth, Real) {
+/// A secondary of `mix` up to `spread` (m) from `origin`.
+fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real, spread: f64) -> (Truth, Real) {
     let radius = uniform(rng, 0.0, 0.6);
-    let dist = uniform(rng, 0.3, 3.0);
+    let dist = uniform(rng, 0.3, spread);
     let (yaw, pitch) = (uniform(rng, -3.2, 3.2), uniform(rng, -0.6, 0.6));
     let at = origin + Vec3::direction(yaw, pitch) * dist;
     let (kinds, noise) = match mix {
@@ -166,30 +196,42 @@ fn random_truth(rng: &mut Rng, mix: Mix, origin: Vec3, dt: Real, horizon: Real) 
                 .collect();
             Truth::Path { points, tolerance: uniform(rng, 0.0, 0.05) }
         }
-        k => {
-            let l = limits(rng);
-            let s = state_within(rng, at, &l);
-            let state = SensedState {
-                position: box_around(rng, s.position, noise),
-                speed: Interval::centered(s.speed, uniform(rng, 0.0, noise)),
-                yaw: Interval::centered(s.yaw, uniform(rng, 0.0, noise)),
-                pitch: Interval::centered(s.pitch, uniform(rng, 0.0, noise)),
-            };
-            let mut state = state;
-            state.speed.lo = state.speed.lo.max(0.0);
-            state.pitch =
-                state.pitch.intersect(Interval::new_unchecked(-l.pitch_max, l.pitch_max)).unwrap_or(state.pitch);
-            let mover = RandomMover { state, limits: l, dt };
-            let shared = (k == 5).then(|| {
-                let u = CommandBox::admissible(&s, &l, dt).unwrap();
-                let mut within = |i: Interval| uniform(rng, wide(i.lo), wide(i.hi));
-                Command::new(within(u.speed), within(u.yaw), within(u.pitch))
-            });
-            let brakes_after = shared.is_some() && rng.below(2) == 0;
-            Truth::Random { mover, shared, brakes_after, execution: ExecutionError::ZERO }
-        }
+        k => mover_at(rng, k, at, dt, noise),
     };
     (truth, radius)
+}
+
+/// A random mover (`k` 4) or a cooperative one (`k` 5, sharing a command, half of them
+/// braking after it), up to `spread` (m) from `origin`, sensed with bounded noise.
+fn random_mover(rng: &mut Rng, k: usize, origin: Vec3, dt: Real, spread: f64) -> (Truth, Real) {
+    let radius = uniform(rng, 0.0, 0.6);
+    let dist = uniform(rng, 0.3, spread);
+    let (yaw, pitch) = (uniform(rng, -3.2, 3.2), uniform(rng, -0.6, 0.6));
+    let at = origin + Vec3::direction(yaw, pitch) * dist;
+    (mover_at(rng, k, at, dt, 0.1), radius)
+}
+
+/// A random mover (`k` 4) or a cooperative one (`k` 5) at `at`, sensed within `noise`.
+fn mover_at(rng: &mut Rng, k: usize, at: Vec3, dt: Real, noise: f64) -> Truth {
+    let l = limits(rng);
+    let s = state_within(rng, at, &l);
+    let state = SensedState {
+        position: box_around(rng, s.position, noise),
+        speed: Interval::centered(s.speed, uniform(rng, 0.0, noise)),
+        yaw: Interval::centered(s.yaw, uniform(rng, 0.0, noise)),
+        pitch: Interval::centered(s.pitch, uniform(rng, 0.0, noise)),
+    };
+    let mut state = state;
+    state.speed.lo = state.speed.lo.max(0.0);
+    state.pitch = state.pitch.intersect(Interval::new_unchecked(-l.pitch_max, l.pitch_max)).unwrap_or(state.pitch);
+    let mover = RandomMover { state, limits: l, dt };
+    let shared = (k == 5).then(|| {
+        let u = CommandBox::admissible(&s, &l, dt).unwrap();
+        let mut within = |i: Interval| uniform(rng, wide(i.lo), wide(i.hi));
+        Command::new(within(u.speed), within(u.yaw), within(u.pitch))
+    });
+    let brakes_after = shared.is_some() && rng.below(2) == 0;
+    Truth::Random { mover, shared, brakes_after, execution: ExecutionError::ZERO }
 }
 
 impl Truth {
