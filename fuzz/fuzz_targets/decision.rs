@@ -13,7 +13,7 @@ use bytes::Bytes;
 use intervade::collision::MAX_PIECES;
 use intervade::secondary::{ConstantVelocity, Cooperative, Motion, Obstacle, RandomMover, SensedState};
 use intervade::{
-    decide, AgentState, Command, CommandBox, Config, Decision, ExecutionError, IBox3, Interval, Limits, Method, Secondary, Vec3,
+    decide, AgentState, Command, CommandBox, Config, Continuation, Decision, Fallback, ExecutionError, IBox3, Interval, Limits, Method, Secondary, Vec3,
     Workspace,
 };
 use libfuzzer_sys::fuzz_target;
@@ -83,6 +83,13 @@ fuzz_target!(|data: &[u8]| {
     config.time.max_slices = usize::from(b.byte() % 40);
     config.grid = usize::from(b.byte() % 20);
     config.refine = b.byte() % 2 == 0;
+    // Every continuation; `Stop` with a fallback it refuses too.
+    (config.continuation, config.fallback) = match b.byte() % 4 {
+        0 => (Continuation::Hold, Fallback::MaxClearance),
+        1 => (Continuation::Brake, Fallback::Brake),
+        2 => (Continuation::Stop, Fallback::Brake),
+        _ => (Continuation::Stop, Fallback::MaxClearance),
+    };
     config.execution = execution(&mut b);
     let state = AgentState { position: vec3(&mut b), speed: b.real(), yaw: b.real(), pitch: b.real() };
     let agent = intervade::Agent { state, limits: limits(&mut b), radius: b.real() };

@@ -37,6 +37,10 @@ fuzz_target!(|data: &[u8]| {
     let mut b = Bytes(data);
     let mut config = SwarmConfig { horizon: 0.125 * f64::from(1 + b.byte() % 4), seed: u64::from(b.byte()), ..SwarmConfig::default() };
     config.interval.buffer = b.real();
+    config.interval.continuation = [Continuation::Hold, Continuation::Brake, Continuation::Stop][usize::from(b.byte() % 3)];
+    if config.interval.continuation == Continuation::Stop {
+        config.interval.fallback = intervade::Fallback::Brake;
+    }
     config.max_neighbours = 1 + usize::from(b.byte() % 16);
     let Ok(robot) = Robot::new(0, b.real(), limits(&mut b), Target::Goal(vec3(&mut b)), config) else { return };
     let own = measured(&mut b);
@@ -48,7 +52,7 @@ fuzz_target!(|data: &[u8]| {
         match b.byte() % 3 {
             0 => {
                 let command = (b.byte() % 2 == 0).then(|| Command::new(b.real(), b.real(), b.real()));
-                let continuation = if b.byte() % 2 == 0 { Continuation::Hold } else { Continuation::Brake };
+                let continuation = [Continuation::Hold, Continuation::Brake, Continuation::Stop][usize::from(b.byte() % 3)];
                 let state = measured(&mut b);
                 let execution = ExecutionError { delay: b.real(), speed: b.real(), heading: b.real(), position: b.real(), position_rate: b.real() };
                 messages.push(Message { id, priority: u64::from(b.byte()), radius: b.real(), limits: limits(&mut b), state, command, continuation, execution });

@@ -342,8 +342,10 @@ class Config:
     parameters (`steps` per dimension for seed and bisect; `eps` and `max_boxes` for paving),
     `strategy` ("goal_directed", "fastest", "least_change", "most_clearance"), `fallback`
     ("max_clearance", "brake") when nothing is proved free, step `dt` (s), look-ahead
-    `horizon` >= dt (s; None: dt), `continuation` over [dt, horizon] ("hold" the command or
-    "brake": heading held, speed down by accel_max·dt a step to speed_min), `margin` (m)
+    `horizon` >= dt (s; None: dt), `continuation` over [dt, horizon] ("hold" the command,
+    "brake": heading held, speed down by accel_max·dt a step to speed_min, or "stop": braking
+    to rest, each test ending once at rest, passive safety: needs speed_min 0, fallback
+    "brake" and `horizon >= stop_horizon(limits)`), `margin` (m)
     added to the radii, `time_slices` per inclusion test, candidate `grid` per dimension,
     `refine` (bisect: test a candidate inside collision boxes on its own against those
     secondaries; False: the free set is U minus the boxes, fewer tests), `execution` (the
@@ -395,7 +397,7 @@ class Config:
         """Look-ahead (s)."""
     @property
     def continuation(self) -> str:
-        """What the primary does over [dt, horizon]: "hold" or "brake"."""
+        """What the primary does over [dt, horizon]: "hold", "brake" or "stop"."""
     @property
     def margin(self) -> float:
         """Extra distance added to the sum of radii (m)."""
@@ -411,6 +413,16 @@ class Config:
     @property
     def execution(self) -> Dict[str, float]:
         """The declared execution error, as a dict."""
+    def stop_horizon(self, limits: Limits) -> float:
+        """The longest stop (s) of an agent with `limits` under this step and execution error:
+        `execution.delay + dt + (speed_max + execution.speed)/accel_max`, rounded up (the
+        least horizon of `continuation="stop"`).
+        """
+    def check_stop(self, limits: Limits) -> None:
+        """Raises ValueError naming the field unless an agent with `limits` can decide under
+        `continuation="stop"` with these settings (speed_min 0, accel_max > 0, the horizon
+        holding its longest stop); does nothing under another continuation.
+        """
     def to_dict(self) -> Dict[str, Any]:
         """The settings as keyword arguments of `Config`."""
     def replace(self, **changes: Any) -> "Config":
@@ -1158,7 +1170,7 @@ class Message:
         """The command it took at `state.time`, held for one step; None before it decided."""
     @property
     def continuation(self) -> str:
-        """What it does after that step: "hold" or "brake"."""
+        """What it does after that step: "hold", "brake" or "stop"."""
     @property
     def execution(self) -> Dict[str, float]:
         """Its declared execution error, a dict (`delay`, `speed`, `heading`, `position`,

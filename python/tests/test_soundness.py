@@ -48,10 +48,11 @@ def interval_around(draw, c: float, max_half: float):
 
 
 @st.composite
-def secondary(draw, dt: float, horizon: float) -> Truth:
-    kind = draw(st.sampled_from(KINDS))
+def secondary(draw, dt: float, horizon: float, spread: float = 3.0, movers_only: bool = False) -> Truth:
+    """A secondary up to `spread` (m) away; with `movers_only`, a random or cooperative one."""
+    kind = draw(st.sampled_from(KINDS[4:] if movers_only else KINDS))
     radius = lerp(draw(unit), 0.0, 0.6)
-    dist = lerp(draw(unit), 0.3, 3.0)
+    dist = lerp(draw(unit), 0.3, spread)
     at = np.array(iv.Command(dist, lerp(draw(unit), -3.2, 3.2), lerp(draw(unit), -0.6, 0.6)).velocity())
     noise = 0.1
     if kind == "sphere":

@@ -93,7 +93,7 @@
 /**
  * Bytes per secondary of capacity.
  */
-#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 2560
+#define INTERVADE_WORKSPACE_BYTES_PER_SECONDARY 3328
 
 /**
  * Bytes per paving box of capacity (a free box and a queue slot: a box, the secondaries
@@ -334,6 +334,13 @@ enum intervade_continuation
    * `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
    */
   INTERVADE_CONTINUATION_BRAKE = 1,
+  /**
+   * Passive safety: brakes after the step down to rest (`speed_min` must be 0), each test
+   * ending once every command of its box is at rest, except against braking neighbours.
+   * Needs `fallback = INTERVADE_FALLBACK_BRAKE` and a horizon of at least
+   * `execution.delay + dt + (speed_max + execution.speed)/accel_max`.
+   */
+  INTERVADE_CONTINUATION_STOP = 2,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L

@@ -59,6 +59,11 @@ pub enum intervade_continuation {
     /// neighbours that brake too (`intervade_cooperative.brakes_after`), a horizon of
     /// `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
     INTERVADE_CONTINUATION_BRAKE = 1,
+    /// Passive safety: brakes after the step down to rest (`speed_min` must be 0), each test
+    /// ending once every command of its box is at rest, except against braking neighbours.
+    /// Needs `fallback = INTERVADE_FALLBACK_BRAKE` and a horizon of at least
+    /// `execution.delay + dt + (speed_max + execution.speed)/accel_max`.
+    INTERVADE_CONTINUATION_STOP = 2,
 }
 
 /// Settings of a decision. Start from `intervade_config_default`.
@@ -177,6 +182,7 @@ impl intervade_config {
         let continuation = match self.continuation {
             0 => Continuation::Hold,
             1 => Continuation::Brake,
+            2 => Continuation::Stop,
             _ => return Err(Failure::invalid("config.continuation", "is not an intervade_continuation value")),
         };
         let config = Config {
@@ -249,6 +255,7 @@ pub(crate) fn continuation_code(c: Continuation) -> intervade_continuation {
     match c {
         Continuation::Hold => intervade_continuation::INTERVADE_CONTINUATION_HOLD,
         Continuation::Brake => intervade_continuation::INTERVADE_CONTINUATION_BRAKE,
+        Continuation::Stop => intervade_continuation::INTERVADE_CONTINUATION_STOP,
     }
 }
 
@@ -273,9 +280,11 @@ mod tests {
         let c = intervade_config::from_core(&Config::default());
         assert_eq!(c.continuation, intervade_continuation::INTERVADE_CONTINUATION_HOLD as u32);
         assert_eq!(c.refine, 1);
-        for continuation in [Continuation::Hold, Continuation::Brake] {
+        for continuation in [Continuation::Hold, Continuation::Brake, Continuation::Stop] {
             for refine in [false, true] {
-                let core = Config { continuation, refine, horizon: 0.5, ..Config::default() };
+                let fallback =
+                    if continuation == Continuation::Stop { Fallback::Brake } else { Fallback::MaxClearance };
+                let core = Config { continuation, refine, fallback, horizon: 0.5, ..Config::default() };
                 assert_eq!(intervade_config::from_core(&core).to_core(), Ok(core));
             }
         }
@@ -320,7 +329,7 @@ mod tests {
 
     #[test]
     fn an_unknown_continuation_names_the_field() {
-        let c = intervade_config { continuation: 2, ..intervade_config::from_core(&Config::default()) };
+        let c = intervade_config { continuation: 3, ..intervade_config::from_core(&Config::default()) };
         let e = c.to_core().unwrap_err();
         assert_eq!((e.status, e.field), (intervade_status::INTERVADE_STATUS_INVALID_ARGUMENT, "config.continuation"));
     }

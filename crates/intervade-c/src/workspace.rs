@@ -36,7 +36,7 @@ pub const INTERVADE_WORKSPACE_ALIGN: usize = 16;
 /// Fixed part of `INTERVADE_WORKSPACE_SIZE`: the header and region padding (bytes).
 pub const INTERVADE_WORKSPACE_HEADER_BYTES: usize = 128;
 /// Bytes per secondary of capacity.
-pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 2560;
+pub const INTERVADE_WORKSPACE_BYTES_PER_SECONDARY: usize = 3328;
 /// Bytes per paving box of capacity (a free box and a queue slot: a box, the secondaries
 /// still to test it against, its priority).
 pub const INTERVADE_WORKSPACE_BYTES_PER_BOX: usize = 112;

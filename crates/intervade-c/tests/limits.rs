@@ -62,7 +62,7 @@ fn agent() -> intervade_agent {
 
 #[test]
 fn workspace_capacities_and_sizes_are_bounded() {
-    assert_eq!(intervade_workspace_size(65_536, 1 << 20), 128 + 65_536 * 2560 + (1 << 20) * 112);
+    assert_eq!(intervade_workspace_size(65_536, 1 << 20), 128 + 65_536 * 3328 + (1 << 20) * 112);
     assert_eq!(intervade_workspace_size(65_537, 0), 0, "beyond INTERVADE_MAX_SECONDARIES");
     assert_eq!(intervade_workspace_size(0, (1 << 20) + 1), 0, "beyond INTERVADE_MAX_BOXES");
     assert_eq!(intervade_workspace_size(usize::MAX, usize::MAX), 0);
@@ -79,7 +79,7 @@ fn workspace_capacities_and_sizes_are_bounded() {
     refused(st, &e, INTERVADE_STATUS_INVALID_ARGUMENT, "max_secondaries", 65_536, usize::MAX);
     // The size: at least what the capacities need (both numbers in the reason).
     let st = intervade_workspace_init(memory.as_mut_ptr().cast(), bytes, 1, 0, &mut ws, &mut e);
-    refused(st, &e, INTERVADE_STATUS_CAPACITY, "size", 128 + 2560, bytes);
+    refused(st, &e, INTERVADE_STATUS_CAPACITY, "size", 128 + 3328, bytes);
 }
 
 #[test]

@@ -104,9 +104,13 @@ fn configs() -> Vec<Config> {
     ] {
         for strategy in [Strategy::GoalDirected, Strategy::MostClearance] {
             for fallback in [Fallback::MaxClearance, Fallback::Brake] {
-                for continuation in [Continuation::Hold, Continuation::Brake] {
+                for continuation in [Continuation::Hold, Continuation::Brake, Continuation::Stop] {
+                    if continuation == Continuation::Stop && fallback != Fallback::Brake {
+                        continue;
+                    }
                     let time = intervade_core::inclusion::TimeBisection { max_slices: 32 };
-                    let (grid, horizon) = (16, 0.5);
+                    // Stop's horizon holds the longest stop: 0.125 + 2/4 = 0.625 s.
+                    let (grid, horizon) = (16, if continuation == Continuation::Stop { 0.75 } else { 0.5 });
                     out.push(Config {
                         method,
                         strategy,

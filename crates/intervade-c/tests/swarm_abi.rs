@@ -128,6 +128,7 @@ fn c_config(c: &SwarmConfig) -> intervade_swarm_config {
     out.interval.continuation = match c.interval.continuation {
         Continuation::Hold => 0,
         Continuation::Brake => 1,
+        Continuation::Stop => 2,
     };
     out.interval.time_slices = c.interval.time_slices;
     out.interval.grid = c.interval.grid;
@@ -453,6 +454,7 @@ fn c_message(m: &Message) -> intervade_message {
         continuation: match m.continuation {
             Continuation::Hold => 0,
             Continuation::Brake => 1,
+            Continuation::Stop => 2,
         },
         execution: {
             let e = &m.execution;
@@ -995,7 +997,7 @@ fn nan_negative_and_unknown_codes_name_their_field() {
     bad_config(intervade_swarm_config { undecided: 2, ..d }, "config.undecided");
     bad_config(with_interval(&|i| i.fallback = 2), "config.interval.fallback");
     bad_config(with_interval(&|i| i.preference = 7), "config.interval.preference");
-    bad_config(with_interval(&|i| i.continuation = 2), "config.interval.continuation");
+    bad_config(with_interval(&|i| i.continuation = 3), "config.interval.continuation");
     bad_config(with_interval(&|i| i.refine = -1), "config.interval.refine");
     bad_config(with_interval(&|i| i.buffer = f64::NAN), "config.interval.buffer");
     bad_config(with_interval(&|i| i.time_slices = 0), "config.interval.time_slices");

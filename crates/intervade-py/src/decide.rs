@@ -2,7 +2,7 @@
 
 use crate::convert::{name_of, parse_name};
 use crate::errors::{core, invalid};
-use crate::model::{PyAgent, PyCommand, PyCommandBox, PyInclusion, PySector};
+use crate::model::{PyAgent, PyCommand, PyCommandBox, PyInclusion, PyLimits, PySector};
 use crate::secondary::PySecondary;
 use intervade::decide::{Buffers, PavingCounts, Pending, SecondaryResult};
 use intervade::inclusion::TimeBisection;
@@ -17,7 +17,7 @@ pub const STRATEGIES: &str = "goal_directed, fastest, least_change, most_clearan
 /// Names accepted for `fallback`.
 pub const FALLBACKS: &str = "max_clearance, brake";
 /// Names accepted for `continuation`.
-pub const CONTINUATIONS: &str = "hold, brake";
+pub const CONTINUATIONS: &str = "hold, brake, stop";
 
 /// A count argument: any Python int, however large. The conversion never fails on the
 /// value (an `OverflowError`): [`count`] refuses a negative one naming the field, and a huge
@@ -63,8 +63,10 @@ pub fn count(field: &str, v: CountArg) -> PyResult<usize> {
 /// parameters (`steps` per dimension for seed and bisect; `eps` and `max_boxes` for paving),
 /// `strategy` ("goal_directed", "fastest", "least_change", "most_clearance"), `fallback`
 /// ("max_clearance", "brake") when nothing is proved free, step `dt` (s), look-ahead
-/// `horizon` >= dt (s; None: dt), `continuation` over [dt, horizon] ("hold" the command or
-/// "brake": heading held, speed down by accel_max·dt a step to speed_min), `margin` (m)
+/// `horizon` >= dt (s; None: dt), `continuation` over [dt, horizon] ("hold" the command,
+/// "brake": heading held, speed down by accel_max·dt a step to speed_min, or "stop": braking
+/// to rest, each test ending once at rest, passive safety: needs speed_min 0, fallback
+/// "brake" and `horizon >= stop_horizon(limits)`), `margin` (m)
 /// added to the radii, `time_slices` per inclusion test, candidate `grid` per dimension,
 /// `refine` (bisect: test a candidate inside collision boxes on its own against those
 /// secondaries; False: the free set is U minus the boxes, fewer tests), `execution` (the
@@ -228,10 +230,22 @@ impl PyConfig {
     fn horizon(&self) -> f64 {
         self.core.horizon
     }
-    /// What the primary does over [dt, horizon]: "hold" or "brake".
+    /// What the primary does over [dt, horizon]: "hold", "brake" or "stop".
     #[getter]
     fn continuation(&self) -> String {
         name_of(&self.core.continuation)
+    }
+    /// The longest stop (s) of an agent with `limits` under this step and execution error:
+    /// `execution.delay + dt + (speed_max + execution.speed)/accel_max`, rounded up (the
+    /// least horizon of `continuation="stop"`).
+    fn stop_horizon(&self, limits: &PyLimits) -> f64 {
+        intervade::stop_horizon(&limits.0, self.core.dt, &self.core.execution)
+    }
+    /// Raises ValueError naming the field unless an agent with `limits` can decide under
+    /// `continuation="stop"` with these settings (speed_min 0, accel_max > 0, the horizon
+    /// holding its longest stop); does nothing under another continuation.
+    fn check_stop(&self, limits: &PyLimits) -> PyResult<()> {
+        self.core.check_stop(&limits.0).map_err(core)
     }
     /// Extra distance added to the sum of radii (m).
     #[getter]

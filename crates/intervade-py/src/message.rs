@@ -223,7 +223,7 @@ impl PyMessage {
     fn command(&self) -> Option<PyCommand> {
         self.0.command.map(PyCommand)
     }
-    /// What it does after that step: "hold" or "brake".
+    /// What it does after that step: "hold", "brake" or "stop".
     #[getter]
     fn continuation(&self) -> String {
         name_of(&self.0.continuation)

@@ -382,9 +382,10 @@ static void bad_inputs(void) {
   CHECK(strcmp(intervade_status_name(12345), "INTERVADE_STATUS_UNKNOWN") == 0, "unknown codes have a name too");
 }
 
-/* The braking contingency and the refinement switch: a robot that brakes after each step
- * (INTERVADE_CONTINUATION_BRAKE) among a random mover and a cooperative peer that brakes after
- * its shared step (brakes_after), with and without refinement. */
+/* The braking contingency, passive safety and the refinement switch: a robot that brakes after
+ * each step (INTERVADE_CONTINUATION_BRAKE), or brakes to rest with each test ending once at
+ * rest (INTERVADE_CONTINUATION_STOP), among a random mover and a cooperative peer that brakes
+ * after its shared step (brakes_after), with and without refinement. */
 static void continuation_and_refine(void) {
   intervade_workspace *ws = NULL;
   MUST(intervade_workspace_init(workspace_memory, sizeof workspace_memory, MAX_NEIGHBOURS, 0, &ws, NULL));
@@ -416,11 +417,18 @@ static void continuation_and_refine(void) {
   MUST(intervade_config_default(&config, NULL));
   config.horizon = 0.5;
   intervade_command preferred = {2.0, 0.0, 0.0};
-  size_t tests[2][2]; /* [continuation][refine] */
+  size_t tests[3][2]; /* [continuation][refine] */
   int reported = 1, confirmed = 1;
-  for (int c = 0; c < 2; c++) {
+  const intervade_continuation continuations[3] = {INTERVADE_CONTINUATION_HOLD, INTERVADE_CONTINUATION_BRAKE,
+                                                   INTERVADE_CONTINUATION_STOP};
+  const char *names[3] = {"hold", "brake", "stop"};
+  for (int c = 0; c < 3; c++) {
     for (int r = 0; r < 2; r++) {
-      config.continuation = c == 0 ? INTERVADE_CONTINUATION_HOLD : INTERVADE_CONTINUATION_BRAKE;
+      config.continuation = continuations[c];
+      /* Stop continues its last proof when nothing is free, and its horizon holds the longest
+       * stop: dt + speed_max/accel_max = 0.625 s. */
+      config.fallback = c == 2 ? INTERVADE_FALLBACK_BRAKE : INTERVADE_FALLBACK_MAX_CLEARANCE;
+      config.horizon = c == 2 ? 0.75 : 0.5;
       config.refine = (uint32_t)r;
       intervade_decision d;
       intervade_error err;
@@ -429,8 +437,8 @@ static void continuation_and_refine(void) {
         printf("not ok - continuation %d refine %d: %s %s: %s\n", c, r, intervade_status_name(s), err.field, err.reason);
         exit(1);
       }
-      printf("# continuation %s, refine %d: command (%.3f, %.3f), proved free %d, %zu tests\n",
-             c == 0 ? "hold" : "brake", r, d.command.speed, d.command.yaw, d.proved_free, d.tests);
+      printf("# continuation %s, refine %d: command (%.3f, %.3f), proved free %d, %zu tests\n", names[c], r,
+             d.command.speed, d.command.yaw, d.proved_free, d.tests);
       reported &= d.proved_free != d.fallback_used;
       tests[c][r] = d.tests;
       if (d.proved_free) { /* the test of the command alone, with the same continuation, agrees */
@@ -447,7 +455,22 @@ static void continuation_and_refine(void) {
   }
   CHECK(reported, "every continuation and refine setting decides, proved free or flagged as the fallback's");
   CHECK(confirmed, "each proved-free command passes intervade_test_box_secondary with its continuation");
-  CHECK(tests[0][0] <= tests[0][1] && tests[1][0] <= tests[1][1], "refinement only adds inclusion tests");
+  CHECK(tests[0][0] <= tests[0][1] && tests[1][0] <= tests[1][1] && tests[2][0] <= tests[2][1],
+        "refinement only adds inclusion tests");
+
+  intervade_decision d;
+  intervade_error err;
+  config.continuation = INTERVADE_CONTINUATION_STOP;
+  config.fallback = INTERVADE_FALLBACK_BRAKE;
+  config.horizon = 0.5;
+  intervade_status s = intervade_decide(&robot, &preferred, around, 2, &config, ws, &d, &err);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.horizon") == 0,
+        "stop refuses a horizon shorter than the longest stop, naming config.horizon");
+  config.horizon = 0.75;
+  config.fallback = INTERVADE_FALLBACK_MAX_CLEARANCE;
+  s = intervade_decide(&robot, &preferred, around, 2, &config, ws, &d, &err);
+  CHECK(s == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "config.fallback") == 0,
+        "stop refuses a fallback that does not continue the stop, naming config.fallback");
 }
 
 /* One call at a time per workspace, enforced. The robot heads +x at 1 m/s toward a pillar

@@ -204,6 +204,7 @@ pub(crate) fn continuation(field: &str, code: i32) -> Result<Continuation, Fail>
         &[
             (INTERVADE_CONTINUATION_HOLD as i32, Continuation::Hold),
             (INTERVADE_CONTINUATION_BRAKE as i32, Continuation::Brake),
+            (INTERVADE_CONTINUATION_STOP as i32, Continuation::Stop),
         ],
     )
 }
@@ -440,7 +441,7 @@ mod tests {
             ),
             (
                 intervade_swarm_config {
-                    interval: intervade_swarm_interval_params { continuation: 2, ..d.interval },
+                    interval: intervade_swarm_interval_params { continuation: 3, ..d.interval },
                     ..d
                 },
                 "config.interval.continuation",
