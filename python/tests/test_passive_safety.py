@@ -160,8 +160,9 @@ def test_stop_refuses_what_cannot_rest() -> None:
     """Twin of the core's stop.rs unit tests: the horizon must hold the longest stop, the
     agent must be able to rest, and the fallback must continue the stop."""
     lim = iv.Limits(0.0, 2.0, 2.0, 2.0)
-    config = iv.Config(continuation="stop", fallback="brake", dt=0.125, horizon=1.125)
-    assert config.stop_horizon(lim) == pytest.approx(1.125)
+    needed = iv.Config(dt=0.125).stop_horizon(lim)
+    assert needed == pytest.approx(1.125) and needed >= 1.125
+    config = iv.Config(continuation="stop", fallback="brake", dt=0.125, horizon=needed)
     config.check_stop(lim)
     with pytest.raises(ValueError, match="config.horizon"):
         config.replace(horizon=1.0).check_stop(lim)

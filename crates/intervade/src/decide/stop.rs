@@ -49,8 +49,8 @@ pub(crate) fn check_stop(l: &Limits, config: &Config) -> Result<(), Error> {
     if config.horizon < stop_horizon(l, config.dt, &config.execution) {
         return Err(Error::new(
             "config.horizon",
-            "must hold the longest stop under continuation stop: at least stop_horizon(limits, speed, dt, \
-             execution) = execution.delay + dt + (speed_max + execution.speed)/accel_max",
+            "must hold the longest stop under continuation stop: at least stop_horizon(limits, dt, execution) \
+             = execution.delay + dt + (speed_max + execution.speed)/accel_max",
         ));
     }
     Ok(())
