@@ -58,9 +58,13 @@ impl BrakingPath {
 
     /// An upper bound of the time from which every speed of the box is at `speed_min`:
     /// `hold + (s_hi − s_min)/a` rounded up, since step-wise braking is at or below continuous
-    /// braking from `s_hi` (module comment). Infinite when the path never brakes (`a <= 0`).
+    /// braking from `s_hi` (module comment); 0 when every speed of the box is `speed_min`
+    /// already (held, then kept). Infinite when the path never brakes (`a <= 0`).
     pub fn rest_time(&self) -> Real {
-        if self.accel <= 0.0 && self.speed.hi > self.speed_min {
+        if self.speed.hi <= self.speed_min {
+            return 0.0;
+        }
+        if self.accel <= 0.0 {
             return Real::INFINITY;
         }
         up(self.hold + self.stops[1].hi)
