@@ -41,9 +41,9 @@ python3 - "$out" <<'PY'
 import json, pathlib, sys
 out = pathlib.Path(sys.argv[1])
 sync = json.loads((out / "synchronous" / "outcome.json").read_text())["metrics"]
-print("| transport | latency (ms) | loss | clock offset (ms) | collisions | violations | reached | makespan (s) | fallbacks | msgs/robot/s | bytes/msg | twists lost, latest (ms) |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-print(f"| synchronous simulator | 0 | 0 | 0 | {sync['collisions']} | {sync['guarantee_violations']} | {sync['reached']}/30 | {sync['makespan_s']:.2f} | {sync['empty_free_set_steps']} | - | - | - |")
+print("| transport | latency (ms) | loss | clock offset (ms) | collisions | violations | at fault | not at fault | reached | makespan (s) | fallbacks | msgs/robot/s | bytes/msg | twists lost, latest (ms) |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print(f"| synchronous simulator | 0 | 0 | 0 | {sync['collisions']} | {sync['guarantee_violations']} | {sync['at_fault_contacts']} | {sync['not_at_fault_contacts']} | {sync['reached']}/30 | {sync['makespan_s']:.2f} | {sync['empty_free_set_steps']} | - | - | - |")
 for d in sorted(p for p in out.iterdir() if (p / "outcome.json").exists() and p.name != "synchronous"):
     r = json.loads((d / "outcome.json").read_text())
     o, run = r["outcome"], r["run"]
@@ -53,6 +53,6 @@ for d in sorted(p for p in out.iterdir() if (p / "outcome.json").exists() and p.
     # Over ROS the world applies the twists: the premise of the robots' actuation bound.
     twists = f"{r['twists_lost']}, {1000 * r['latest_twist_s']:.0f}" if "twists_lost" in r else "-"
     print(f"| {r['transport']}{liar} | {1000 * f['latency']:.0f} | {100 * f['loss']:.0f}% | {1000 * run['clock_offset']:.0f} | "
-          f"{o['collisions']} | {o['violations']} | {o['reached']}/{o['robots']} | {span} | {o['fallbacks']} | "
+          f"{o['collisions']} | {o['violations']} | {o['at_fault_contacts']} | {o['not_at_fault_contacts']} | {o['reached']}/{o['robots']} | {span} | {o['fallbacks']} | "
           f"{o['messages_per_robot_second']:.2f} | {o['bytes_per_message']:.0f} | {twists} |")
 PY

@@ -789,9 +789,9 @@ class SimAgent:
 
 class StepReport:
     """What one step did: its index, the time at its end (s), priority rounds used, new
-    collision episodes, guarantee violations (0 expected for bisect and paving), least
-    separation ratio (None if no pair was within range), fallbacks, neighbour-cap hits and
-    wall time (s).
+    collision episodes, guarantee violations (0 expected for bisect and paving), the
+    verdicts at fault and not at fault on the new episodes, least separation ratio (None if
+    no pair was within range), fallbacks, neighbour-cap hits and wall time (s).
     """
 
     @property
@@ -808,7 +808,13 @@ class StepReport:
         """New collision episodes."""
     @property
     def guarantee_violations(self) -> int:
-        """Pair-steps in collision with a proved-free cooperative command."""
+        """Pair-steps in collision that a cooperative agent's proof in force covered."""
+    @property
+    def at_fault_contacts(self) -> int:
+        """Verdicts on the cooperative agents of the new episodes: moving, at fault."""
+    @property
+    def not_at_fault_contacts(self) -> int:
+        """At rest, not at fault."""
     @property
     def min_separation_ratio(self) -> Optional[float]:
         """Least separation ratio during the step, else None."""
@@ -842,7 +848,18 @@ class Metrics:
         """Collision episodes (a pair with a cooperative agent closer than the sum of radii)."""
     @property
     def guarantee_violations(self) -> int:
-        """Pair-steps in collision while a proved-free command was applied (0 expected for bisect and paving)."""
+        """Pair-steps in collision that a proof in force covered: a proved-free command, or under
+        continuation "stop" the last one while braking on fallbacks to rest (0 expected for
+        bisect and paving).
+        """
+    @property
+    def at_fault_contacts(self) -> int:
+        """Verdicts on the cooperative agents of each collision episode (two for a robot–robot
+        one): at fault, it was moving during the step the episode began.
+        """
+    @property
+    def not_at_fault_contacts(self) -> int:
+        """Not at fault: it was at rest during that step (hit while stopped)."""
     @property
     def min_separation_ratio(self) -> Optional[float]:
         """Least distance / (rho_i + rho_j) over pairs and time, else None."""

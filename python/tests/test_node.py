@@ -57,6 +57,7 @@ def test_late_lost_and_offset_messages_never_break_a_proof(latency: float, loss:
     out, logs = run_virtual(Swap(), run)
     print(f"latency {latency} loss {loss} offset {offset} seed {seed}: {out}")
     assert (out.violations, out.collisions, out.reached) == (0, 0, 30), out
+    assert (out.at_fault_contacts, out.not_at_fault_contacts) == (0, 0), out
     # The faults were injected: as many messages lost as asked for, to within a few percent.
     assert abs(out.loss_seen - loss) < 0.02, out
     # The decisions took the neighbours' messages as the asynchronous protocol says.
@@ -71,6 +72,9 @@ def test_a_robot_that_lies_about_its_command_is_caught_by_the_accounting() -> No
     print(f"liar: {out}")
     assert out.collisions > 0, out
     assert out.violations > 0, out
+    # Two verdicts an episode: the liar at fault; those it drove into were at rest or moved
+    # under proofs it broke.
+    assert (out.at_fault_contacts, out.not_at_fault_contacts) == (out.collisions, out.collisions), out
 
 
 def test_the_synchronous_simulator_runs_the_same_swap() -> None:

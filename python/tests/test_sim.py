@@ -211,18 +211,19 @@ def test_metrics_table_columns_and_cells() -> None:
     sc = iv.Scenario.parse(TINY, "tiny.toml")
     runs = iv.compare(sc, ["bisect", "straight"], steps=40, record_trajectories=False)
     md = iv.metrics_table(runs).splitlines()
-    assert md[0] == ("| method | agents | steps | collisions | guarantee violations | min sep ratio | reached "
-                     "| makespan (s) | path ratio | empty free set | µs/agent-step median | µs/agent-step p99 "
-                     "| CPU µs/agent-step | of it decisions | accounting CPU µs | wall (s) |")
-    assert md[1] == "| " + " | ".join(["---"] * 16) + " |"
+    assert md[0] == ("| method | agents | steps | collisions | guarantee violations | at fault | not at fault "
+                     "| min sep ratio | reached | makespan (s) | path ratio | empty free set | µs/agent-step median "
+                     "| µs/agent-step p99 | CPU µs/agent-step | of it decisions | accounting CPU µs | wall (s) |")
+    assert md[1] == "| " + " | ".join(["---"] * 18) + " |"
     assert len(md) == 4
     for line, m in zip(md[2:], (r.metrics for r in runs.values())):
         cells = line.strip("| ").split(" | ")
         assert cells[:5] == [m.method, str(m.agents), str(m.steps), str(m.collisions), str(m.guarantee_violations)]
-        assert cells[6] == f"{100 * m.reached_fraction:.1f}%"
-        assert cells[7] == (f"{m.makespan_s:.2f}" if m.reached > 0 else "-")
-        assert cells[9] == str(m.empty_free_set_steps)
-        assert cells[12] == f"{m.cpu_us_per_agent_step:.1f}" and cells[14] == f"{m.cpu_us_accounting:.1f}"
+        assert cells[5:7] == [str(m.at_fault_contacts), str(m.not_at_fault_contacts)]
+        assert cells[8] == f"{100 * m.reached_fraction:.1f}%"
+        assert cells[9] == (f"{m.makespan_s:.2f}" if m.reached > 0 else "-")
+        assert cells[11] == str(m.empty_free_set_steps)
+        assert cells[14] == f"{m.cpu_us_per_agent_step:.1f}" and cells[16] == f"{m.cpu_us_accounting:.1f}"
         assert m.cpu_us_per_agent_step >= m.cpu_us_decisions >= 0.0
     text = iv.metrics_table([r.metrics for r in runs.values()], markdown=False).splitlines()
     assert text[0].split()[:3] == ["method", "agents", "steps"]

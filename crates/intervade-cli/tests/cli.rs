@@ -510,13 +510,15 @@ fn simulate_json_and_method_override() {
     assert_eq!(out["method"], "straight");
 }
 
-const METRIC_KEYS: [&str; 17] = [
+const METRIC_KEYS: [&str; 19] = [
     "method",
     "scenario",
     "agents",
     "steps",
     "collisions",
     "guarantee_violations",
+    "at_fault_contacts",
+    "not_at_fault_contacts",
     "min_separation_ratio",
     "reached_fraction",
     "makespan_s",

@@ -8,9 +8,14 @@
 //! applied as decided,
 //! in force (its last decision at or before the piece's start), and the piece starts
 //! within that decision's horizon.
+//!
+//! Each episode gives each of its two robots a verdict on the piece where it began: not at
+//! fault if the robot was at rest, or if it moved under a decision covering the pair while
+//! the other is the liar (`NodeSettings::lie`: it broke what its messages declared); at
+//! fault otherwise.
 
 use crate::record::NodeLog;
-use crate::trajectory::segment_at;
+use crate::trajectory::{segment_at, Segment};
 use intervade_sim::geometry::moving_points_distance;
 use serde::{Deserialize, Serialize};
 
@@ -23,6 +28,11 @@ pub struct FleetOutcome {
     pub collisions: usize,
     /// Contact episodes during which a proved-free decision of either robot was in force.
     pub violations: usize,
+    /// Verdicts, two per episode: the robot moved when it began (and not under a proof
+    /// that the liar broke).
+    pub at_fault_contacts: usize,
+    /// It was at rest, or moved under a proof that the other, the liar, broke.
+    pub not_at_fault_contacts: usize,
     /// Least distance over the sum of radii (`> 1`: never touched).
     pub min_separation: f64,
     /// Robots home.
@@ -44,10 +54,12 @@ pub fn account(logs: &[NodeLog], start: f64, end: f64, horizon: f64) -> FleetOut
     let mut out = FleetOutcome { robots: logs.len(), min_separation: f64::INFINITY, ..FleetOutcome::default() };
     for (i, a) in logs.iter().enumerate() {
         for b in &logs[i + 1..] {
-            let (episodes, violations, least) = account_pair(a, b, start, end, horizon);
-            out.collisions += episodes;
-            out.violations += violations;
-            out.min_separation = out.min_separation.min(least / (a.radius + b.radius));
+            let pair = account_pair(a, b, start, end, horizon);
+            out.collisions += pair.episodes;
+            out.violations += pair.violations;
+            out.at_fault_contacts += pair.at_fault;
+            out.not_at_fault_contacts += 2 * pair.episodes - pair.at_fault;
+            out.min_separation = out.min_separation.min(pair.least / (a.radius + b.radius));
         }
     }
     out.reached = logs.iter().filter(|l| l.reached_at.is_some()).count();
@@ -69,15 +81,27 @@ pub fn account(logs: &[NodeLog], start: f64, end: f64, horizon: f64) -> FleetOut
     out
 }
 
-/// One pair: contact episodes, episodes with a covered piece, least distance.
-fn account_pair(a: &NodeLog, b: &NodeLog, start: f64, end: f64, horizon: f64) -> (usize, usize, f64) {
+/// What one pair shows.
+struct PairAccount {
+    /// Contact episodes.
+    episodes: usize,
+    /// Episodes with a covered piece.
+    violations: usize,
+    /// Verdicts at fault (of the `2 · episodes`).
+    at_fault: usize,
+    /// Least distance.
+    least: f64,
+}
+
+/// One pair's episodes, violations, verdicts and least distance.
+fn account_pair(a: &NodeLog, b: &NodeLog, start: f64, end: f64, horizon: f64) -> PairAccount {
     let mut cuts: Vec<f64> = a.path.iter().chain(&b.path).map(|s| s.time).filter(|&t| t > start && t < end).collect();
     cuts.push(start);
     cuts.push(end);
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
     let sum = a.radius + b.radius;
-    let (mut episodes, mut violations, mut least) = (0, 0, f64::INFINITY);
+    let (mut episodes, mut violations, mut at_fault, mut least) = (0, 0, 0, f64::INFINITY);
     let (mut touching, mut covered) = (false, false);
     for w in cuts.windows(2) {
         let (t0, t1) = (w[0], w[1]);
@@ -88,6 +112,9 @@ fn account_pair(a: &NodeLog, b: &NodeLog, start: f64, end: f64, horizon: f64) ->
         if contact && !touching {
             episodes += 1;
             covered = false;
+            let moving = |s: &Segment| s.velocity.norm() > 0.0;
+            let excused = |r: &NodeLog, o: &NodeLog| o.settings.lie && covers(r, o.id, t0, horizon);
+            at_fault += usize::from(moving(sa) && !excused(a, b)) + usize::from(moving(sb) && !excused(b, a));
         }
         if contact && !covered && (covers(a, b.id, t0, horizon) || covers(b, a.id, t0, horizon)) {
             covered = true;
@@ -95,7 +122,7 @@ fn account_pair(a: &NodeLog, b: &NodeLog, start: f64, end: f64, horizon: f64) ->
         }
         touching = contact;
     }
-    (episodes, violations, least)
+    PairAccount { episodes, violations, at_fault, least }
 }
 
 /// Whether `log`'s decision in force at `t` covers the pair with `other`.
@@ -107,4 +134,60 @@ fn covers(log: &NodeLog, other: u64, t: f64, horizon: f64) -> bool {
         && d.applied == d.command
         && t < d.time + horizon
         && !d.against.iter().any(|s| s.id == other && s.model == intervade_swarm::Model::Yielding)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::account;
+    use crate::node::NodeSettings;
+    use crate::record::{DecisionRecord, NodeLog};
+    use crate::trajectory::Segment;
+    use intervade::{Command, Vec3};
+
+    /// Robot `id` of radius 0.5 from `position` at `velocity` from time 0, its decision then
+    /// proved free (or not) and applied as decided; a liar if `lie`.
+    fn robot(id: u64, position: Vec3, velocity: Vec3, proved_free: bool, lie: bool) -> NodeLog {
+        let settings =
+            NodeSettings { clock_offset: 0.0, own_offset: 0.0, position_noise: 0.0, tolerance: 0.5, lie, seed: 1 };
+        let mut log = NodeLog::new(id, 0.5, position, settings);
+        log.path.push(Segment { time: 0.0, position, velocity });
+        let command = Command::from_velocity(velocity);
+        log.decisions.push(DecisionRecord {
+            time: 0.0,
+            clock: 0.0,
+            command,
+            applied: command,
+            proved_free,
+            fallback: !proved_free,
+            against: Vec::new(),
+            tests: 0,
+            micros: 0.0,
+        });
+        log
+    }
+
+    /// (at fault, not at fault) of robot 1 driving at 2 m/s into robot 0, which holds
+    /// `velocity_0` from the origin.
+    fn verdicts(velocity_0: Vec3, proved_0: bool, liar_1: bool) -> (usize, usize) {
+        let logs = [
+            robot(0, Vec3::ZERO, velocity_0, proved_0, false),
+            robot(1, Vec3::new(-5.0, 0.0, 0.0), Vec3::new(2.0, 0.0, 0.0), false, liar_1),
+        ];
+        let out = account(&logs, 0.0, 10.0, 20.0);
+        assert_eq!(out.collisions, 1, "{out:?}");
+        (out.at_fault_contacts, out.not_at_fault_contacts)
+    }
+
+    #[test]
+    fn a_robot_at_rest_is_not_at_fault() {
+        assert_eq!(verdicts(Vec3::ZERO, true, false), (1, 1));
+    }
+
+    #[test]
+    fn a_robot_moving_under_a_proof_the_liar_broke_is_not_at_fault() {
+        let slow = Vec3::new(0.0, 0.1, 0.0);
+        assert_eq!(verdicts(slow, true, true), (1, 1), "the liar alone is at fault");
+        assert_eq!(verdicts(slow, true, false), (2, 0), "no liar: both moved");
+        assert_eq!(verdicts(slow, false, true), (2, 0), "no proof in force: both moved");
+    }
 }

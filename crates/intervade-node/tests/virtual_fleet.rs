@@ -18,6 +18,7 @@ fn late_lost_and_offset_messages_never_break_a_proof() {
         let out = run(latency, loss, offset, seed);
         assert_eq!(out.violations, 0, "{out:?}");
         assert_eq!(out.collisions, 0, "{out:?}");
+        assert_eq!((out.at_fault_contacts, out.not_at_fault_contacts), (0, 0), "{out:?}");
         assert_eq!(out.reached, 30, "{out:?}");
     }
 }
@@ -31,6 +32,9 @@ fn a_robot_that_lies_about_its_command_is_caught_by_the_accounting() {
     println!("liar: {out:?}");
     assert!(out.collisions > 0, "{out:?}");
     assert!(out.violations > 0, "{out:?}");
+    // Two verdicts an episode: the liar at fault; those it drove into were at rest or moved
+    // under proofs it broke.
+    assert_eq!((out.at_fault_contacts, out.not_at_fault_contacts), (out.collisions, out.collisions), "{out:?}");
 }
 
 #[test]

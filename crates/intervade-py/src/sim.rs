@@ -359,9 +359,9 @@ impl PySimAgent {
 }
 
 /// What one step did: its index, the time at its end (s), priority rounds used, new
-/// collision episodes, guarantee violations (0 expected for bisect and paving), least
-/// separation ratio (None if no pair was within range), fallbacks, neighbour-cap hits and
-/// wall time (s).
+/// collision episodes, guarantee violations (0 expected for bisect and paving), the
+/// verdicts at fault and not at fault on the new episodes, least separation ratio (None if
+/// no pair was within range), fallbacks, neighbour-cap hits and wall time (s).
 #[pyclass(name = "StepReport", module = "intervade", frozen, get_all)]
 #[derive(Clone)]
 pub struct PyStepReport {
@@ -373,8 +373,12 @@ pub struct PyStepReport {
     rounds: usize,
     /// New collision episodes.
     collisions: usize,
-    /// Pair-steps in collision with a proved-free cooperative command.
+    /// Pair-steps in collision that a cooperative agent's proof in force covered.
     guarantee_violations: usize,
+    /// Verdicts on the cooperative agents of the new episodes: moving, at fault.
+    at_fault_contacts: usize,
+    /// At rest, not at fault.
+    not_at_fault_contacts: usize,
     /// Least separation ratio during the step, else None.
     min_separation_ratio: Option<f64>,
     /// Decisions that used the fallback.
@@ -393,6 +397,8 @@ impl From<StepReport> for PyStepReport {
             rounds,
             collisions,
             guarantee_violations,
+            at_fault_contacts,
+            not_at_fault_contacts,
             min_separation_ratio,
             fallbacks,
             neighbour_cap_hits,
@@ -404,6 +410,8 @@ impl From<StepReport> for PyStepReport {
             rounds,
             collisions,
             guarantee_violations,
+            at_fault_contacts,
+            not_at_fault_contacts,
             min_separation_ratio,
             fallbacks,
             neighbour_cap_hits,
@@ -442,9 +450,18 @@ pub struct PyMetrics {
     /// Collision episodes (a pair with a cooperative agent closer than the sum of radii).
     #[pyo3(get)]
     collisions: usize,
-    /// Pair-steps in collision while a proved-free command was applied (0 expected for bisect and paving).
+    /// Pair-steps in collision that a proof in force covered: a proved-free command, or under
+    /// continuation "stop" the last one while braking on fallbacks to rest (0 expected for
+    /// bisect and paving).
     #[pyo3(get)]
     guarantee_violations: usize,
+    /// Verdicts on the cooperative agents of each collision episode (two for a robot–robot
+    /// one): at fault, it was moving during the step the episode began.
+    #[pyo3(get)]
+    at_fault_contacts: usize,
+    /// Not at fault: it was at rest during that step (hit while stopped).
+    #[pyo3(get)]
+    not_at_fault_contacts: usize,
     /// Least distance / (rho_i + rho_j) over pairs and time, else None.
     #[pyo3(get)]
     min_separation_ratio: Option<f64>,
@@ -512,6 +529,8 @@ impl From<Metrics> for PyMetrics {
             steps,
             collisions,
             guarantee_violations,
+            at_fault_contacts,
+            not_at_fault_contacts,
             min_separation_ratio,
             reached_fraction,
             reached,
@@ -539,6 +558,8 @@ impl From<Metrics> for PyMetrics {
             steps,
             collisions,
             guarantee_violations,
+            at_fault_contacts,
+            not_at_fault_contacts,
             min_separation_ratio,
             reached_fraction,
             reached,

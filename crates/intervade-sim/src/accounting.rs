@@ -8,7 +8,15 @@
 //! (agent–box). A pair is in contact during a step when that distance is below
 //! `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
 //! contact the step before); a guarantee violation is counted per pair-step in contact that
-//! a proved-free command covered (`AgentDecision::covers`).
+//! a proof in force covered (`AgentDecision::covers`): this step's proved-free decision, or
+//! under `Continuation::Stop` the last one while the agent brakes on fallbacks ([`KeptProofs`]).
+//!
+//! Each new episode gives each controlled agent in it a verdict: at fault if it moved during
+//! the step the episode began, not at fault if it was at rest. The other excuse,
+//! moving under a proof that the other broke its declared limits, never applies here: every
+//! mover keeps its declared model, and `[config.actual_execution]` beyond the declared
+//! execution applies to every robot alike, so a robot hit then broke its own model too and
+//! stays at fault.
 
 use crate::geometry::{moving_points_distance, segment_box_distance, segment_point_distance};
 use crate::metrics::{quantile, Metrics};
@@ -25,6 +33,8 @@ use std::collections::HashSet;
 pub(crate) struct Totals {
     pub(crate) collisions: usize,
     pub(crate) violations: usize,
+    pub(crate) at_fault: usize,
+    pub(crate) not_at_fault: usize,
     pub(crate) min_separation: Option<f64>,
     pub(crate) fallbacks: usize,
     pub(crate) cap_hits: usize,
@@ -33,6 +43,8 @@ pub(crate) struct Totals {
     pub(crate) decision_us: Vec<f32>,
     pub(crate) wall_time_s: f64,
     pub(crate) contacts: HashSet<(usize, usize)>,
+    /// Proofs still in force under `Continuation::Stop`.
+    pub(crate) kept_proofs: KeptProofs,
     /// CPU time by phase, summed over the steps.
     pub(crate) cpu: StepCpu,
     /// Decisions made (cooperative agent-steps).
@@ -65,6 +77,9 @@ pub(crate) struct StepContacts {
     pub(crate) contacts: HashSet<(usize, usize)>,
     pub(crate) new_collisions: usize,
     pub(crate) violations: usize,
+    /// Verdicts on the controlled agents of the new episodes.
+    pub(crate) at_fault: usize,
+    pub(crate) not_at_fault: usize,
     pub(crate) min_separation: Option<f64>,
 }
 
@@ -73,6 +88,61 @@ fn min_opt(a: Option<f64>, b: Option<f64>) -> Option<f64> {
         (Some(x), Some(y)) => Some(x.min(y)),
         (x, None) => x,
         (None, y) => y,
+    }
+}
+
+/// Under `Continuation::Stop`, each controlled agent's last proved-free decision, kept while
+/// it brakes on fallbacks: that proof covered its command and then braking to rest, which
+/// `Fallback::Brake` carries out, so it stays in force until the agent is at rest. Empty
+/// (never kept) under `Hold` and `Brake`, whose proofs end with their step.
+#[derive(Default)]
+pub(crate) struct KeptProofs {
+    stop: bool,
+    last: Vec<Option<AgentDecision>>,
+}
+
+impl KeptProofs {
+    /// Kept proofs for a run whose continuation braking to rest is `stop`.
+    pub(crate) fn new(stop: bool) -> Self {
+        Self { stop, last: Vec::new() }
+    }
+
+    /// Per agent, the decision whose proof is in force this step: this step's, or the kept
+    /// one when this step's is a fallback and the agent still moves (`velocity` over the step).
+    pub(crate) fn in_force<'a>(
+        &'a self,
+        decided: &[Option<&'a AgentDecision>],
+        velocity: &[Vec3],
+    ) -> Vec<Option<&'a AgentDecision>> {
+        decided
+            .iter()
+            .enumerate()
+            .map(|(i, &d)| match (d, self.last.get(i)) {
+                (Some(now), Some(Some(kept))) if self.continues(now, velocity[i]) => Some(kept),
+                _ => d,
+            })
+            .collect()
+    }
+
+    /// Keeps this step's proved-free decisions, and the kept ones that stay in force.
+    pub(crate) fn update(&mut self, decided: &[Option<&AgentDecision>], velocity: &[Vec3]) {
+        if !self.stop {
+            return;
+        }
+        self.last.resize(decided.len(), None);
+        for (i, d) in decided.iter().enumerate() {
+            match d {
+                Some(now) if now.proved_free => self.last[i] = Some((*now).clone()),
+                Some(now) if self.continues(now, velocity[i]) => {}
+                _ => self.last[i] = None,
+            }
+        }
+    }
+
+    /// Whether a kept proof stays in force through a step decided `now` at `velocity`: a
+    /// fallback while the agent has not come to rest.
+    fn continues(&self, now: &AgentDecision, velocity: Vec3) -> bool {
+        self.stop && now.fallback && !now.proved_free && velocity.norm() > 0.0
     }
 }
 
@@ -97,7 +167,8 @@ fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64
 }
 
 /// Checks the step about to be taken: `velocity[i]` held by agent `i` for `dt`;
-/// `decided` holds each cooperative agent's decision, which says which pairs its proof covers.
+/// `decided` holds each cooperative agent's decision in force ([`KeptProofs::in_force`]),
+/// which says which pairs its proof covers.
 pub(crate) fn check_step(
     agents: &[SimAgent],
     velocity: &[Vec3],
@@ -150,13 +221,29 @@ pub(crate) fn check_step(
             (min_ratio, hits)
         })
         .collect();
-    let mut out = StepContacts { contacts: HashSet::new(), new_collisions: 0, violations: 0, min_separation: None };
+    let mut out = StepContacts {
+        contacts: HashSet::new(),
+        new_collisions: 0,
+        violations: 0,
+        at_fault: 0,
+        not_at_fault: 0,
+        min_separation: None,
+    };
     for (ratio, hits) in per_agent {
         out.min_separation = min_opt(out.min_separation, ratio);
         for (pair, violation) in hits {
             if out.contacts.insert(pair) {
-                out.new_collisions += usize::from(!previous.contains(&pair));
                 out.violations += usize::from(violation);
+                if !previous.contains(&pair) {
+                    out.new_collisions += 1;
+                    for k in [pair.0, pair.1].into_iter().filter(|&k| agents[k].is_cooperative()) {
+                        if velocity[k].norm() > 0.0 {
+                            out.at_fault += 1;
+                        } else {
+                            out.not_at_fault += 1;
+                        }
+                    }
+                }
             }
         }
     }
@@ -187,6 +274,8 @@ pub(crate) fn summarise(sim: &Simulation) -> Metrics {
         steps,
         collisions: t.collisions,
         guarantee_violations: t.violations,
+        at_fault_contacts: t.at_fault,
+        not_at_fault_contacts: t.not_at_fault,
         min_separation_ratio: t.min_separation,
         reached_fraction: if coop.is_empty() { 0.0 } else { reached.len() as f64 / coop.len() as f64 },
         reached: reached.len(),
@@ -216,5 +305,64 @@ fn obstacle_closest(o: &SimAgent, p: Vec3) -> (Vec3, f64) {
             (c, 0.0)
         }
         _ => (o.state.position, o.radius),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::KeptProofs;
+    use intervade::{Command, Vec3};
+    use intervade_swarm::{Against, AgentDecision, Model};
+
+    /// Agent 0's decision: proved free against agent 1 taken as `model`, or a fallback.
+    fn decision(proved_free: bool, model: Model) -> AgentDecision {
+        AgentDecision {
+            id: 0,
+            command: Command::new(1.0, 0.0, 0.0),
+            proved_free,
+            fallback: !proved_free,
+            round: 1,
+            against: vec![Against { id: 1, model }],
+            capped: false,
+            tests: 0,
+            micros: 0.0,
+        }
+    }
+
+    /// Whether agent 0's proof in force this step covers agent 1, then the step is kept.
+    fn step(kept: &mut KeptProofs, now: &AgentDecision, speed: f64) -> bool {
+        let velocity = [Vec3::new(speed, 0.0, 0.0)];
+        let covered = kept.in_force(&[Some(now)], &velocity)[0].is_some_and(|d| d.covers(1));
+        kept.update(&[Some(now)], &velocity);
+        covered
+    }
+
+    #[test]
+    fn under_stop_a_proof_covers_the_fallbacks_after_it_until_rest() {
+        let (proved, fallback) = (decision(true, Model::Committed), decision(false, Model::Committed));
+        let mut kept = KeptProofs::new(true);
+        assert!(!step(&mut kept, &fallback, 1.0), "no proof yet");
+        assert!(step(&mut kept, &proved, 1.0));
+        assert!(step(&mut kept, &fallback, 0.5), "braking on the fallback after the proof");
+        assert!(step(&mut kept, &fallback, 0.25), "still braking");
+        assert!(!step(&mut kept, &fallback, 0.0), "at rest: the proof ended");
+        assert!(!step(&mut kept, &fallback, 0.5), "moving again after rest: no proof in force");
+        assert!(step(&mut kept, &proved, 1.0));
+        assert!(step(&mut kept, &fallback, 0.5));
+    }
+
+    #[test]
+    fn a_kept_proof_covers_what_it_covered() {
+        let mut kept = KeptProofs::new(true);
+        assert!(!step(&mut kept, &decision(true, Model::Yielding), 1.0), "the yielding one's decision covers it");
+        assert!(!step(&mut kept, &decision(false, Model::Committed), 0.5));
+    }
+
+    #[test]
+    fn under_hold_and_brake_a_proof_ends_with_its_step() {
+        let (proved, fallback) = (decision(true, Model::Committed), decision(false, Model::Committed));
+        let mut kept = KeptProofs::new(false);
+        assert!(step(&mut kept, &proved, 1.0));
+        assert!(!step(&mut kept, &fallback, 0.5));
     }
 }

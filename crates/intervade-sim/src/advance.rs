@@ -70,6 +70,8 @@ pub(crate) fn record(
     t.agent_steps += micros.len();
     t.collisions += report.collisions;
     t.violations += report.guarantee_violations;
+    t.at_fault += report.at_fault_contacts;
+    t.not_at_fault += report.not_at_fault_contacts;
     t.min_separation = match (t.min_separation, report.min_separation_ratio) {
         (Some(a), Some(b)) => Some(a.min(b)),
         (a, b) => a.or(b),

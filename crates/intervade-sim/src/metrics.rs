@@ -16,9 +16,17 @@ pub struct Metrics {
     /// Collision episodes: a pair (at least one cooperative) whose distance falls below
     /// `rho_i + rho_j` during a step and was not in contact during the step before.
     pub collisions: usize,
-    /// Pair-steps in collision during which an involved cooperative agent's command was
-    /// `proved_free` (0 expected for bisect and paving).
+    /// Pair-steps in collision that an involved cooperative agent's proof in force covered:
+    /// its command this step was `proved_free`, or, under `continuation = "stop"`, it brakes
+    /// on fallbacks since its last proved-free command and is not at rest yet (0 expected
+    /// for bisect and paving).
     pub guarantee_violations: usize,
+    /// Verdicts on the cooperative agents of each collision episode (one per cooperative
+    /// agent in it, so two for a robot–robot episode): at fault, it was moving during the
+    /// step the episode began (non-zero velocity over it).
+    pub at_fault_contacts: usize,
+    /// Not at fault: it was at rest during that step (hit while stopped).
+    pub not_at_fault_contacts: usize,
     /// Least distance / (rho_i + rho_j) over pairs with a cooperative agent and over time;
     /// `null` if no such pair was ever within range.
     pub min_separation_ratio: Option<f64>,

@@ -82,12 +82,14 @@ fn pad(s: &str, width: usize) -> String {
 /// median and p99 of one decision's time, what a user pays (the process's CPU time per
 /// agent-step over the whole step but the accounting), of which the decisions, and the
 /// accounting's, apart.
-pub const METRICS_COLUMNS: [&str; 16] = [
+pub const METRICS_COLUMNS: [&str; 18] = [
     "method",
     "agents",
     "steps",
     "collisions",
     "guarantee violations",
+    "at fault",
+    "not at fault",
     "min sep ratio",
     "reached",
     "makespan (s)",
@@ -106,13 +108,15 @@ fn opt(x: Option<f64>, digits: usize) -> String {
 }
 
 /// The cells of one run, in the order of [`METRICS_COLUMNS`].
-pub fn metrics_row(m: &Metrics) -> [String; 16] {
+pub fn metrics_row(m: &Metrics) -> [String; 18] {
     [
         m.method.clone(),
         m.agents.to_string(),
         m.steps.to_string(),
         m.collisions.to_string(),
         m.guarantee_violations.to_string(),
+        m.at_fault_contacts.to_string(),
+        m.not_at_fault_contacts.to_string(),
         opt(m.min_separation_ratio, 3),
         format!("{:.1}%", 100.0 * m.reached_fraction),
         // No makespan when nobody arrived: the metric's 0 would read as instant arrival.
@@ -159,6 +163,8 @@ mod tests {
             steps: 120,
             collisions: 0,
             guarantee_violations: 0,
+            at_fault_contacts: 3,
+            not_at_fault_contacts: 1,
             min_separation_ratio: Some(1.23456),
             reached_fraction: reached as f64 / 4.0,
             reached,
@@ -184,24 +190,24 @@ mod tests {
     fn one_row_per_run_with_the_cell_formats() {
         let t = metrics_table(&[run("bisect", 4), run("straight", 0)]);
         assert_eq!(t.header(), METRICS_COLUMNS);
-        let expect = |cells: [&str; 16]| cells.map(String::from).to_vec();
+        let expect = |cells: [&str; 18]| cells.map(String::from).to_vec();
         let timings = ["12.3", "56.8", "20.0", "15.6", "7.2", "0.50"];
-        let row = |head: [&str; 10]| {
-            let mut cells = [""; 16];
-            cells[..10].copy_from_slice(&head);
-            cells[10..].copy_from_slice(&timings);
+        let row = |head: [&str; 12]| {
+            let mut cells = [""; 18];
+            cells[..12].copy_from_slice(&head);
+            cells[12..].copy_from_slice(&timings);
             expect(cells)
         };
         assert_eq!(
             t.rows(),
             [
-                row(["bisect", "4", "120", "0", "0", "1.235", "100.0%", "14.30", "1.046", "3"]),
-                row(["straight", "4", "120", "0", "0", "1.235", "0.0%", "-", "-", "3"]),
+                row(["bisect", "4", "120", "0", "0", "3", "1", "1.235", "100.0%", "14.30", "1.046", "3"]),
+                row(["straight", "4", "120", "0", "0", "3", "1", "1.235", "0.0%", "-", "-", "3"]),
             ]
         );
         let md = t.markdown();
         assert_eq!(md.lines().count(), 4);
-        assert!(md.starts_with("| method | agents | steps | collisions |"), "{md}");
-        assert!(md.contains("| straight | 4 | 120 | 0 | 0 | 1.235 | 0.0% | - | - |"), "{md}");
+        assert!(md.starts_with("| method | agents | steps | collisions | guarantee violations | at fault |"), "{md}");
+        assert!(md.contains("| straight | 4 | 120 | 0 | 0 | 3 | 1 | 1.235 | 0.0% | - | - |"), "{md}");
     }
 }

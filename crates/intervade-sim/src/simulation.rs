@@ -1,12 +1,12 @@
 //! The façade, in the RVO2 style: add agents, step, read back states and metrics.
 
-use crate::accounting::Totals;
+use crate::accounting::{KeptProofs, Totals};
 use crate::config::SimConfig;
 use crate::error::SimError;
 use crate::metrics::{Metrics, StepSeries};
 use crate::sensing::History;
 use crate::spec::{AgentId, AgentKind, AgentSpec};
-use intervade::{AgentState, Command, Limits, Vec3};
+use intervade::{AgentState, Command, Continuation, Limits, Vec3};
 use intervade_swarm::Swarm;
 
 /// An agent as the simulation holds it (read back with [`Simulation::agents`]).
@@ -66,8 +66,12 @@ pub struct StepReport {
     pub rounds: usize,
     /// New collision episodes.
     pub collisions: usize,
-    /// Pair-steps in collision with a proved-free cooperative command.
+    /// Pair-steps in collision that a cooperative agent's proof in force covered.
     pub guarantee_violations: usize,
+    /// Verdicts on the cooperative agents of the new episodes: moving, at fault.
+    pub at_fault_contacts: usize,
+    /// At rest, not at fault.
+    pub not_at_fault_contacts: usize,
     /// Least separation ratio during the step.
     pub min_separation_ratio: Option<f64>,
     /// Decisions that used the fallback.
@@ -97,6 +101,7 @@ impl Simulation {
     pub fn new(config: SimConfig) -> Result<Self, SimError> {
         config.validate()?;
         let swarm = Swarm::new(config.swarm())?;
+        let kept_proofs = KeptProofs::new(config.interval.continuation == Continuation::Stop);
         Ok(Self {
             swarm,
             config,
@@ -106,7 +111,7 @@ impl Simulation {
             history: History::default(),
             trajectories: Vec::new(),
             series: StepSeries::default(),
-            totals: Totals::default(),
+            totals: Totals { kept_proofs, ..Totals::default() },
         })
     }
 

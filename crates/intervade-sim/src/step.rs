@@ -83,7 +83,9 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         .collect();
     let proved: Vec<bool> = decided.iter().map(|d| d.is_some_and(|d| d.proved_free)).collect();
     let cpu_moving = process_cpu_seconds();
-    let contacts = check_step(&sim.agents, &velocity, &decided, dt, &sim.totals.contacts);
+    let in_force = sim.totals.kept_proofs.in_force(&decided, &velocity);
+    let contacts = check_step(&sim.agents, &velocity, &in_force, dt, &sim.totals.contacts);
+    sim.totals.kept_proofs.update(&decided, &velocity);
     let cpu_accounted = process_cpu_seconds();
     let report = StepReport {
         step,
@@ -91,6 +93,8 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         rounds: outcome.rounds,
         collisions: contacts.new_collisions,
         guarantee_violations: contacts.violations,
+        at_fault_contacts: contacts.at_fault,
+        not_at_fault_contacts: contacts.not_at_fault,
         min_separation_ratio: contacts.min_separation,
         fallbacks: outcome.decisions.iter().filter(|d| d.fallback).count(),
         neighbour_cap_hits: outcome.decisions.iter().filter(|d| d.capped).count(),

@@ -94,6 +94,8 @@ fn metrics_json_keys_are_the_documented_ones() {
         "steps",
         "collisions",
         "guarantee_violations",
+        "at_fault_contacts",
+        "not_at_fault_contacts",
         "min_separation_ratio",
         "reached_fraction",
         "reached",

@@ -7,7 +7,12 @@ pair over each such piece is exact (`moving_points_distance`). A pair is in cont
 piece when it is below the sum of radii; a contact episode is a run of such pieces. A piece
 in contact is a guarantee violation when a decision of either robot covers it: proved free,
 applied as decided, in force (its last decision at or before the piece's start), and the
-piece starts within that decision's horizon."""
+piece starts within that decision's horizon.
+
+Each episode gives each of its two robots a verdict on the piece where it began: not at
+fault if the robot was at rest, or if it moved under a decision covering the pair while the
+other is the liar (`NodeSettings.lie`: it broke what its messages declared); at fault
+otherwise."""
 
 from __future__ import annotations
 
@@ -47,6 +52,8 @@ class FleetOutcome:
     robots: int = 0
     collisions: int = 0
     violations: int = 0
+    at_fault_contacts: int = 0
+    not_at_fault_contacts: int = 0
     min_separation: float = math.inf
     reached: int = 0
     makespan: Optional[float] = None
@@ -62,9 +69,11 @@ def account(logs: Sequence[NodeLog], start: float, end: float, horizon: float) -
     out = FleetOutcome(robots=len(logs))
     for i, a in enumerate(logs):
         for b in logs[i + 1 :]:
-            episodes, violations, least = account_pair(a, b, start, end, horizon)
+            episodes, violations, at_fault, least = account_pair(a, b, start, end, horizon)
             out.collisions += episodes
             out.violations += violations
+            out.at_fault_contacts += at_fault
+            out.not_at_fault_contacts += 2 * episodes - at_fault
             out.min_separation = min(out.min_separation, least / (a.radius + b.radius))
     arrivals = [l.reached_at for l in logs if l.reached_at is not None]
     out.reached = len(arrivals)
@@ -81,13 +90,14 @@ def account(logs: Sequence[NodeLog], start: float, end: float, horizon: float) -
     return out
 
 
-def account_pair(a: NodeLog, b: NodeLog, start: float, end: float, horizon: float) -> Tuple[int, int, float]:
-    """One pair: contact episodes, episodes with a covered piece, least distance."""
+def account_pair(a: NodeLog, b: NodeLog, start: float, end: float, horizon: float) -> Tuple[int, int, int, float]:
+    """One pair: contact episodes, episodes with a covered piece, verdicts at fault (of the
+    two per episode), least distance."""
     cuts = sorted({start, end, *(s.time for s in a.path + b.path if start < s.time < end)})
     times_a, times_b = [s.time for s in a.path], [s.time for s in b.path]
     decided_a, decided_b = [d.time for d in a.decisions], [d.time for d in b.decisions]
     total = a.radius + b.radius
-    episodes, violations, least = 0, 0, math.inf
+    episodes, violations, at_fault, least = 0, 0, 0, math.inf
     touching = covered = False
     for t0, t1 in zip(cuts, cuts[1:]):
         sa, sb = segment_at(a.path, t0, times_a), segment_at(b.path, t0, times_b)
@@ -99,11 +109,14 @@ def account_pair(a: NodeLog, b: NodeLog, start: float, end: float, horizon: floa
         if contact and not touching:
             episodes += 1
             covered = False
+            excused_a = b.settings.lie and covers(a, decided_a, b.id, t0, horizon)
+            excused_b = a.settings.lie and covers(b, decided_b, a.id, t0, horizon)
+            at_fault += int(norm(sa.velocity) > 0.0 and not excused_a) + int(norm(sb.velocity) > 0.0 and not excused_b)
         if contact and not covered and (covers(a, decided_a, b.id, t0, horizon) or covers(b, decided_b, a.id, t0, horizon)):
             covered = True
             violations += 1
         touching = contact
-    return episodes, violations, least
+    return episodes, violations, at_fault, least
 
 
 def covers(log: NodeLog, times: List[float], other: int, t: float, horizon: float) -> bool:
