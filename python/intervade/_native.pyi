@@ -689,7 +689,8 @@ class SimConfig:
 class AgentSpec:
     """What is added to a simulation. Build one with a static method: `cooperative` (runs the
     run's method toward its goal), `random`, `constant_velocity`, `waypoints`, `sphere`,
-    `aabb`. Its kind is one word: "cooperative", "random", "constant_velocity",
+    `aabb`. Its kind is one word: "cooperative", "random", "walker" (a scenario's
+    pedestrian: walks to an end and back, sensed as a random mover), "constant_velocity",
     "waypoints", "sphere" or "aabb".
     """
 
@@ -715,7 +716,7 @@ class AgentSpec:
         """A static axis-aligned box obstacle between corners `min` and `max`."""
     @property
     def kind(self) -> str:
-        """"cooperative", "random", "constant_velocity", "waypoints", "sphere" or "aabb"."""
+        """"cooperative", "random", "walker", "constant_velocity", "waypoints", "sphere" or "aabb"."""
     @property
     def position(self) -> _Tuple3:
         """Start position (x, y, z); a box obstacle's centre."""
@@ -752,7 +753,9 @@ class SimAgent:
         """Its id (index, in order of `add_agent`)."""
     @property
     def kind(self) -> str:
-        """"cooperative", "random", "constant_velocity", "waypoints", "sphere" or "aabb"."""
+        """"cooperative", "random", "walker", "constant_velocity", "waypoints", "sphere" or
+        "aabb".
+        """
     @property
     def state(self) -> AgentState:
         """State now: position, and the speed, yaw and pitch of the last command."""

@@ -137,6 +137,34 @@ def test_scenarios_load() -> None:
     assert small.simulation().run(small.max_steps).steps == 3
 
 
+def test_pedestrians_and_fast_intruders() -> None:
+    assert {"pedestrians", "intruders-fast"} <= set(iv.Scenario.BUILTIN)
+    sc = iv.Scenario.load("pedestrians")
+    kinds = [a.kind for a in sc.agents]
+    assert kinds.count("walker") == 10 and kinds.count("cooperative") == 90
+    walkers = [a for a in sc.agents if a.kind == "walker"]
+    for w in walkers:
+        # A pedestrian ([movers]) has no goal to reach: it is no robot.
+        assert w.radius == 0.3 and w.goal is None and abs(w.position[1]) > 5.0
+        assert (w.limits.speed_max, w.limits.accel_max, w.limits.yaw_rate_max) == (1.4, 1.5, 3.0)
+    robot = sc.agents[0]
+    assert robot.kind == "cooperative" and robot.radius == 0.4 and robot.limits.speed_max == 1.5
+    # A few robots and pedestrians: the pedestrians walk, within their top speed.
+    small = sc.replace(agents=sc.agents[:6] + walkers[:2], max_steps=40)
+    sim = small.simulation()
+    sim.run(small.max_steps)
+    for a in sim.agents:
+        if a.kind == "walker":
+            assert a.path_length > 3.0 and a.state.speed <= 1.4
+    fast = iv.Scenario.load("intruders-fast")
+    slow = iv.Scenario.load("intruders")
+    assert [a.position for a in fast.agents] == [a.position for a in slow.agents]
+    intruders = [a for a in fast.agents if a.kind == "random"]
+    assert len(intruders) == 10
+    assert all((a.limits.speed_max, a.limits.accel_max) == (4.0, 4.0) for a in intruders)
+    assert all(a.limits.speed_max == 2.0 for a in fast.agents if a.kind == "cooperative")
+
+
 def test_scenario_from_text_and_file(tmp_path) -> None:
     sc = iv.Scenario.parse(TINY, "tiny.toml")
     assert sc.name == "tiny" and [a.kind for a in sc.agents] == ["cooperative", "cooperative", "sphere"]

@@ -61,6 +61,14 @@ pub struct ScenarioArgs {
     /// Strategy of the interval methods (goal_directed, fastest, least_change, most_clearance).
     #[arg(long)]
     pub strategy: Option<String>,
+    /// What the interval methods assume after the step: hold, brake or stop (passive safety;
+    /// it also sets interval.fallback = brake and, without --horizon, lifts a shorter horizon
+    /// to 2·dt + speed_max/accel_max of the robots).
+    #[arg(long, value_name = "hold|brake|stop")]
+    pub continuation: Option<String>,
+    /// Look-ahead of the interval methods in seconds (overrides the scenario's).
+    #[arg(long, value_name = "S")]
+    pub horizon: Option<f64>,
 }
 
 /// `intervade simulate`.

@@ -648,6 +648,59 @@ fn simulate_and_compare_reject_bad_input() {
     bad_input(&["simulate", wrong_type.to_str().unwrap_or(""), "--out", out], &["wrong_type.toml", "radius"]);
 }
 
+/// The metrics of one bisect run of a small `pedestrians` with `extra` flags, and stderr.
+fn pedestrians_bisect(extra: &[&str]) -> (Value, String) {
+    let mut args = vec!["compare", "pedestrians", "--agents", "20", "--steps", "40", "--methods", "bisect", "--json"];
+    args.extend_from_slice(extra);
+    let o = run(&args);
+    assert!(o.status.success(), "{args:?} failed ({:?}): {}", o.status.code(), stderr(&o));
+    let rows = json(&stdout(&o));
+    (rows[0].clone(), stderr(&o))
+}
+
+/// What a run decided (no timings).
+fn decided(m: &Value) -> Vec<Value> {
+    ["collisions", "min_separation_ratio", "empty_free_set_steps", "reached"].iter().map(|k| m[*k].clone()).collect()
+}
+
+#[test]
+fn continuation_and_horizon_override_the_scenario() {
+    let (default, quiet) = pedestrians_bisect(&[]);
+    assert!(!quiet.contains("lifted"), "{quiet}");
+    // Passive safety lifts the scenario's 0.5 s to 2·dt + speed_max/accel_max = 1.25 s.
+    let (stop, said) = pedestrians_bisect(&["--continuation", "stop"]);
+    assert!(said.contains("horizon lifted from 0.5 s to 1.25"), "{said}");
+    assert_ne!(decided(&stop), decided(&default), "stop decides otherwise than hold");
+    // The lifted horizon, given by hand, is the same run, without the notice.
+    let (by_hand, quiet) = pedestrians_bisect(&["--continuation", "stop", "--horizon", "1.2500000000000007"]);
+    assert!(!quiet.contains("lifted"), "{quiet}");
+    assert_eq!(decided(&by_hand), decided(&stop));
+    let (longer, _) = pedestrians_bisect(&["--horizon", "1.25"]);
+    assert_ne!(decided(&longer), decided(&default), "--horizon is applied");
+    let (brake, quiet) = pedestrians_bisect(&["--continuation", "brake"]);
+    assert!(!quiet.contains("lifted"), "{quiet}");
+    assert_ne!(decided(&brake), decided(&default), "brake decides otherwise than hold");
+}
+
+#[test]
+fn continuation_and_horizon_reject_bad_values() {
+    let base = ["compare", "pedestrians", "--agents", "4", "--steps", "2", "--methods", "bisect"];
+    let with = |extra: &[&'static str]| base.iter().chain(extra).copied().collect::<Vec<&str>>();
+    bad_input(&with(&["--continuation", "coast"]), &["--continuation", "coast", "hold, brake, stop"]);
+    bad_input(&with(&["--horizon", "abc"]), &["--horizon", "abc"]);
+    bad_input(&with(&["--horizon", "nan"]), &["--horizon", "finite"]);
+    bad_input(&with(&["--horizon", "0.05"]), &["--horizon"]);
+    bad_input(&with(&["--continuation", "stop", "--horizon", "0.6"]), &["--horizon", "longest stop", "1.125"]);
+    let dir = scratch("continuation_needs_rest");
+    let moving = dir.join("moving.toml");
+    let text = "name = \"m\"\n[agents]\nspeed_min = 0.5\n[layout]\nkind = \"circle\"\ncount = 4\nradius = 10.0\n";
+    std::fs::write(&moving, text).unwrap_or_default();
+    bad_input(
+        &["compare", moving.to_str().unwrap_or(""), "--continuation", "stop", "--steps", "2"],
+        &["--continuation", "speed_min 0.5"],
+    );
+}
+
 // ---------------------------------------------------------------- hardening (issue 10)
 
 /// A change to the example problem.

@@ -141,6 +141,7 @@ fn kind_name(kind: &AgentKind) -> &'static str {
     match kind {
         AgentKind::Cooperative => "cooperative",
         AgentKind::Random => "random",
+        AgentKind::Walker(_) => "walker",
         AgentKind::Predictable(Path::ConstantVelocity(_)) => "constant_velocity",
         AgentKind::Predictable(Path::Waypoints(_)) => "waypoints",
         AgentKind::Static(Shape::Sphere) => "sphere",
@@ -161,7 +162,8 @@ fn aabb_of(kind: &AgentKind) -> Option<Corners> {
 
 /// What is added to a simulation. Build one with a static method: `cooperative` (runs the
 /// run's method toward its goal), `random`, `constant_velocity`, `waypoints`, `sphere`,
-/// `aabb`. Its kind is one word: "cooperative", "random", "constant_velocity",
+/// `aabb`. Its kind is one word: "cooperative", "random", "walker" (a scenario's
+/// pedestrian: walks to an end and back, sensed as a random mover), "constant_velocity",
 /// "waypoints", "sphere" or "aabb".
 #[pyclass(name = "AgentSpec", module = "intervade", frozen, eq)]
 #[derive(Clone, PartialEq)]
@@ -221,7 +223,7 @@ impl PyAgentSpec {
         Ok(Self(AgentSpec::aabb(vec3(min, "min")?, vec3(max, "max")?)))
     }
 
-    /// "cooperative", "random", "constant_velocity", "waypoints", "sphere" or "aabb".
+    /// "cooperative", "random", "walker", "constant_velocity", "waypoints", "sphere" or "aabb".
     #[getter]
     fn kind(&self) -> &'static str {
         kind_name(&self.0.kind)
@@ -290,7 +292,8 @@ impl PyAgentSpec {
 pub struct PySimAgent {
     /// Its id (index, in order of `add_agent`).
     id: usize,
-    /// "cooperative", "random", "constant_velocity", "waypoints", "sphere" or "aabb".
+    /// "cooperative", "random", "walker", "constant_velocity", "waypoints", "sphere" or
+    /// "aabb".
     kind: &'static str,
     /// State now: position, and the speed, yaw and pitch of the last command.
     state: PyAgentState,

@@ -40,10 +40,14 @@ pub(crate) fn admit(c: &SimConfig, id: usize, spec: AgentSpec) -> Result<SimAgen
         last_proved_free: false,
     };
     match &spec.kind {
-        AgentKind::Cooperative | AgentKind::Random => {
+        AgentKind::Cooperative | AgentKind::Random | AgentKind::Walker(_) => {
             if matches!(spec.kind, AgentKind::Cooperative) {
                 let goal = spec.goal.ok_or_else(|| SimError::new(at("goal"), "a cooperative agent needs a goal"))?;
                 finite_vec(&at("goal"), goal)?;
+            }
+            if let AgentKind::Walker(walk) = &spec.kind {
+                finite_vec(&at("walk.from"), walk.from)?;
+                finite_vec(&at("walk.to"), walk.to)?;
             }
             let core = Agent { state, limits: spec.limits, radius: spec.radius };
             core.validate().map_err(|e| SimError::core(&format!("agents[{id}]"), e))?;
@@ -66,7 +70,7 @@ pub(crate) fn admit(c: &SimConfig, id: usize, spec: AgentSpec) -> Result<SimAgen
         }
         AgentKind::Static(Shape::Sphere) => {}
     }
-    if !matches!(spec.kind, AgentKind::Cooperative | AgentKind::Random) {
+    if !matches!(spec.kind, AgentKind::Cooperative | AgentKind::Random | AgentKind::Walker(_)) {
         // Scripted movers and obstacles are not limited; keep a state the core accepts.
         agent.state.speed = 0.0;
         agent.state.pitch = 0.0;

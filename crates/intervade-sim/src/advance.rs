@@ -7,7 +7,7 @@ use crate::spec::{AgentKind, Path};
 use intervade::{Command, Vec3};
 
 /// Moves every agent by `velocity · dt` (waypoint movers are put exactly on their path) and
-/// updates goals reached and path lengths.
+/// updates goals reached, path lengths and the ends of walkers that reached theirs.
 pub(crate) fn advance(sim: &mut Simulation, commands: &[Command], velocity: &[Vec3], proved: &[bool]) {
     let dt = sim.config.dt;
     let t_end = sim.time() + dt;
@@ -31,6 +31,11 @@ pub(crate) fn advance(sim: &mut Simulation, commands: &[Command], velocity: &[Ve
             a.last_proved_free = proved[i];
         }
         a.path_length += (new - old).norm();
+        if let AgentKind::Walker(walk) = &mut a.kind {
+            if (walk.to - new).norm() <= tolerance {
+                core::mem::swap(&mut walk.from, &mut walk.to);
+            }
+        }
         if let (Some(goal), None) = (a.goal, a.reached_at) {
             if (goal - new).norm() <= tolerance {
                 a.reached_at = Some(t_end);

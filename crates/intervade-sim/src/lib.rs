@@ -20,7 +20,7 @@
 //!
 //! Public API (kept small and stable for `intervade-cli`):
 //! - [`SimConfig`] (with [`MethodKind`], [`Noise`], [`IntervalParams`], [`PotentialParams`]),
-//!   [`AgentSpec`] (with [`AgentKind`], [`Path`], [`Shape`], [`TimedPoint`]), [`holonomic`].
+//!   [`AgentSpec`] (with [`AgentKind`], [`Path`], [`Shape`], [`TimedPoint`], [`Walk`]), [`holonomic`].
 //! - [`Simulation`]: `new(SimConfig)`, `add_agent(AgentSpec) -> AgentId`, `set_goal`,
 //!   `step() -> StepReport`, `run(max_steps) -> Metrics` (stops once every cooperative agent
 //!   has reached its goal), `agents() -> &[SimAgent]`, `metrics()`, `series()`,
@@ -74,4 +74,4 @@ pub use metrics_table::{metrics_row, metrics_table, TextTable, METRICS_COLUMNS};
 pub use reference_orca::{run_reference_orca, ReferenceOrcaRun};
 pub use scenario::Scenario;
 pub use simulation::{SimAgent, Simulation, StepReport};
-pub use spec::{AgentId, AgentKind, AgentSpec, Path, Shape, TimedPoint};
+pub use spec::{AgentId, AgentKind, AgentSpec, Path, Shape, TimedPoint, Walk};

@@ -1,5 +1,6 @@
-//! The simulation's agents as the swarm knows them: cooperative agents as agents, random and
-//! predictable movers as movers, static obstacles as obstacles; and each step, what the
+//! The simulation's agents as the swarm knows them: cooperative agents as agents, random
+//! movers, walkers (as random movers: nobody is told where they walk) and predictable movers
+//! as movers, static obstacles as obstacles; and each step, what the
 //! swarm is told of them (through the simulator's sensing).
 
 use crate::config::SimConfig;
@@ -22,7 +23,9 @@ pub(crate) fn join(swarm: &mut Swarm, a: &SimAgent) -> Result<Id, SimError> {
             let goal = a.goal.unwrap_or(a.state.position);
             swarm.add_agent(a.radius, a.limits, exact, Target::Goal(goal))
         }
-        AgentKind::Random => swarm.add_mover(a.radius, MoverMotion::Random { state: exact, limits: a.limits }),
+        AgentKind::Random | AgentKind::Walker(_) => {
+            swarm.add_mover(a.radius, MoverMotion::Random { state: exact, limits: a.limits })
+        }
         AgentKind::Predictable(Path::ConstantVelocity(v)) => swarm.add_mover(
             a.radius,
             MoverMotion::ConstantVelocity {
@@ -52,7 +55,7 @@ pub(crate) fn measure(
         let id = a.id as Id;
         match &a.kind {
             AgentKind::Cooperative => swarm.set_state(id, localise(&c.noise, c.seed, step, a, now))?,
-            AgentKind::Random => {
+            AgentKind::Random | AgentKind::Walker(_) => {
                 let r = sense_mover(history, &c.noise, c.seed, step, a.id, &a.limits, c.dt);
                 swarm.set_mover_motion(
                     id,

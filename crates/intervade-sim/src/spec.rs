@@ -19,6 +19,16 @@ pub enum Path {
     Waypoints(Vec<TimedPoint>),
 }
 
+/// A walker's two ends: it walks toward `to`, and on reaching it (within the run's
+/// `goal_tolerance`) the two are swapped.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Walk {
+    /// The end it walked from.
+    pub from: Vec3,
+    /// The end it walks to now.
+    pub to: Vec3,
+}
+
 /// Shape of a static obstacle.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Shape {
@@ -41,6 +51,10 @@ pub enum AgentKind {
     Cooperative,
     /// Non-cooperative: a uniformly random admissible command each step (seeded stream).
     Random,
+    /// Non-cooperative: walks toward one end within its limits, turns back on reaching it,
+    /// for the whole run, ignoring everyone (a pedestrian). The robots are not told where
+    /// it walks: they sense it as a random mover with its limits.
+    Walker(Walk),
     /// Follows a known trajectory exactly.
     Predictable(Path),
     /// Does not move.
@@ -88,6 +102,12 @@ impl AgentSpec {
     /// A random mover starting at `position` with speed `speed_min`, yaw `yaw`, pitch 0.
     pub fn random(position: Vec3, yaw: f64, radius: f64, limits: Limits) -> Self {
         Self { kind: AgentKind::Random, position, speed: limits.speed_min, yaw, pitch: 0.0, radius, limits, goal: None }
+    }
+
+    /// A walker at rest at `position`, heading toward `goal`, walking there and back.
+    pub fn walker(position: Vec3, goal: Vec3, radius: f64, limits: Limits) -> Self {
+        let kind = AgentKind::Walker(Walk { from: position, to: goal });
+        Self { kind, goal: None, ..Self::cooperative(position, goal, radius, limits) }
     }
 
     /// A mover at constant `velocity`.

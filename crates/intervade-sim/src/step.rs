@@ -6,7 +6,7 @@ use crate::config::SimConfig;
 use crate::error::SimError;
 use crate::rng::{stream, Purpose};
 use crate::simulation::{SimAgent, Simulation, StepReport};
-use crate::spec::{AgentKind, Path};
+use crate::spec::{AgentKind, Path, Walk};
 use intervade::{Command, Vec3};
 use intervade_swarm::{process_cpu_seconds, AgentDecision};
 use rand::RngExt;
@@ -21,6 +21,17 @@ fn random_command(c: &SimConfig, a: &SimAgent, step: usize) -> Command {
     let mut rng = stream(c.seed, Purpose::Command.key(), a.id as u64, step as u64, 0);
     let mut pick = |i: intervade::Interval| if i.width() > 0.0 { rng.random_range(i.lo..=i.hi) } else { i.lo };
     Command::new(pick(u.speed), pick(u.yaw), pick(u.pitch))
+}
+
+/// A walker's command: straight toward its end at top speed (arriving within a step), slowed
+/// by the cosine of its heading error so that it turns on the spot rather than circling an
+/// end its turn rate cannot aim at, clamped to its admissible box.
+fn walker_command(c: &SimConfig, a: &SimAgent, walk: &Walk) -> Command {
+    let agent = intervade::Agent { state: a.state, limits: a.limits, radius: a.radius };
+    let Ok(u) = agent.admissible(c.dt) else { return Command::new(a.state.speed, a.state.yaw, a.state.pitch) };
+    let wanted = Command::toward(a.state.position, walk.to, a.limits.speed_max, c.dt);
+    let aligned = (a.state.yaw - wanted.yaw).cos().max(0.0);
+    u.clamp(&Command::new(wanted.speed * aligned, wanted.yaw, wanted.pitch))
 }
 
 /// Where a predictable mover is at time `t`, and the velocity it holds over `[t, t + dt]`.
@@ -38,6 +49,7 @@ fn path_motion(path: &Path, start: Vec3, t: f64, dt: f64) -> (Vec3, Vec3) {
 fn scripted_command(c: &SimConfig, a: &SimAgent, step: usize, time: f64) -> Command {
     match &a.kind {
         AgentKind::Random => random_command(c, a, step),
+        AgentKind::Walker(walk) => walker_command(c, a, walk),
         AgentKind::Predictable(path) => {
             let v = path_motion(path, a.start, time, c.dt).1;
             if v.norm() > 0.0 {

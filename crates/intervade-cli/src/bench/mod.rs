@@ -142,7 +142,15 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
     let mut rows = Vec::new();
     let mut name = String::new();
     for &agents in &sizes {
-        let args = ScenarioArgs { scenario: a.scenario.clone(), agents, seed: None, steps: a.steps, strategy: None };
+        let args = ScenarioArgs {
+            scenario: a.scenario.clone(),
+            agents,
+            seed: None,
+            steps: a.steps,
+            strategy: None,
+            continuation: None,
+            horizon: None,
+        };
         let scenario = load(&args)?;
         name.clone_from(&scenario.name);
         for (threads, pool) in &pools {

@@ -1,13 +1,15 @@
 //! SCENARIO arguments: a standard scenario's name or a TOML file, with command-line
-//! overrides (method, strategy, agents, seed, steps), resolved through `intervade-sim`.
+//! overrides (method, strategy, agents, seed, steps, continuation, horizon), resolved through
+//! `intervade-sim`.
 
 mod overrides;
 
-pub use overrides::{parse_method, parse_strategy};
+pub use overrides::{parse_continuation, parse_method, parse_strategy};
 
 use crate::args::ScenarioArgs;
 use crate::cli_error::{CliError, CliResult};
-use intervade_sim::{Scenario, ScenarioError};
+use intervade::{Continuation, Fallback};
+use intervade_sim::{AgentKind, Scenario, ScenarioError};
 
 /// A scenario error (bad file, field or value) as bad input, exit 2.
 pub fn scenario_error(e: ScenarioError) -> CliError {
@@ -32,6 +34,67 @@ fn scenario_text(name_or_path: &str) -> CliResult<(String, String)> {
             format!("cannot read ({e}); not a standard scenario either (standard: {known})"),
         )
     })
+}
+
+/// The robots' longest stop (`intervade::stop_horizon`, the most over the cooperative
+/// agents), `None` without robots; an error naming `--continuation` if one cannot stop.
+fn longest_stop(scenario: &Scenario) -> CliResult<Option<f64>> {
+    let c = &scenario.config;
+    let mut longest: Option<f64> = None;
+    for (i, a) in scenario.agents.iter().enumerate().filter(|(_, a)| matches!(a.kind, AgentKind::Cooperative)) {
+        if a.limits.speed_min != 0.0 || a.limits.accel_max <= 0.0 {
+            return Err(CliError::usage(
+                "--continuation",
+                format!(
+                    "stop needs robots that can brake to rest (speed_min 0, accel_max > 0): agents[{i}] has \
+                     speed_min {} and accel_max {}",
+                    a.limits.speed_min, a.limits.accel_max
+                ),
+            ));
+        }
+        let stop = intervade::stop_horizon(&a.limits, c.dt, &c.interval.execution);
+        longest = Some(longest.map_or(stop, |l| l.max(stop)));
+    }
+    Ok(longest)
+}
+
+/// Applies `--continuation` and `--horizon`. Under `stop` the fallback is `brake` (the core
+/// requires it), and the horizon must hold the robots' longest stop; left to the scenario,
+/// a shorter one is lifted to that stop plus a step, what braking neighbours need.
+fn continuation_and_horizon(args: &ScenarioArgs, scenario: &mut Scenario) -> CliResult<()> {
+    if let Some(h) = args.horizon {
+        scenario.config.horizon = h;
+        scenario.config.validate().map_err(|e| CliError::usage("--horizon", e.reason))?;
+    }
+    let Some(name) = &args.continuation else { return Ok(()) };
+    let continuation = parse_continuation("--continuation", name)?;
+    scenario.config.interval.continuation = continuation;
+    if continuation != Continuation::Stop {
+        return Ok(());
+    }
+    scenario.config.interval.fallback = Fallback::Brake;
+    let Some(stop) = longest_stop(scenario)? else { return Ok(()) };
+    let horizon = scenario.config.horizon;
+    if args.horizon.is_some() {
+        if horizon < stop {
+            return Err(CliError::usage(
+                "--horizon",
+                format!(
+                    "must hold the robots' longest stop under --continuation stop: at least {stop} s, got {horizon}"
+                ),
+            ));
+        }
+        return Ok(());
+    }
+    let wanted = stop + scenario.config.dt;
+    if horizon < wanted {
+        scenario.config.horizon = wanted;
+        eprintln!(
+            "intervade: --continuation stop: horizon lifted from {horizon} s to {wanted} s (2·dt + speed_max/accel_max \
+             of the robots)"
+        );
+    }
+    Ok(())
 }
 
 /// Loads the scenario with the overrides of `args` (the method is set by the caller).
@@ -64,6 +127,7 @@ pub fn load(args: &ScenarioArgs) -> CliResult<Scenario> {
     if let Some(s) = &args.strategy {
         scenario.config.strategy = parse_strategy("--strategy", s)?;
     }
+    continuation_and_horizon(args, &mut scenario)?;
     // What loads but deserves a look (agents that start in contact, inside an obstacle).
     for w in scenario.warnings() {
         eprintln!("intervade: warning: {w}");

@@ -1,7 +1,7 @@
-//! Method and strategy names from the command line.
+//! Method, strategy and continuation names from the command line.
 
 use crate::cli_error::{CliError, CliResult};
-use intervade::Strategy;
+use intervade::{Continuation, Strategy};
 use intervade_sim::MethodKind;
 
 /// A method name (`bisect`, `potential-field`, ...); `flag` names the option in errors.
@@ -21,6 +21,12 @@ pub fn parse_strategy(flag: &str, name: &str) -> CliResult<Strategy> {
     })
 }
 
+/// A continuation name (`hold`, `brake`, `stop`).
+pub fn parse_continuation(flag: &str, name: &str) -> CliResult<Continuation> {
+    serde_json::from_value(serde_json::Value::String(name.trim().to_string()))
+        .map_err(|_| CliError::usage(flag, format!("unknown continuation `{name}` (hold, brake, stop)")))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -31,5 +37,7 @@ mod tests {
         assert!(parse_method("--method", "rrt").is_err());
         assert_eq!(parse_strategy("--strategy", "most-clearance").unwrap(), Strategy::MostClearance);
         assert!(parse_strategy("--strategy", "slowest").is_err());
+        assert_eq!(parse_continuation("--continuation", "stop").unwrap(), Continuation::Stop);
+        assert!(parse_continuation("--continuation", "coast").is_err());
     }
 }

@@ -22,6 +22,9 @@ pub(crate) struct ScenarioFile {
     /// `[agents]`: body and limits shared by generated and listed agents.
     #[serde(default, deserialize_with = "table")]
     pub(crate) agents: Body,
+    /// `[movers]`: body and limits of the random movers and walkers, apart from `[agents]`.
+    #[serde(default, deserialize_with = "table")]
+    pub(crate) movers: Movers,
     /// `[layout]`: a generator.
     #[serde(default, deserialize_with = "optional_table")]
     pub(crate) layout: Option<Layout>,
@@ -41,6 +44,7 @@ pub(crate) struct ScenarioFile {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct AgentSource {
     pub(crate) body: Body,
+    pub(crate) movers: Movers,
     pub(crate) layout: Option<Layout>,
     pub(crate) mix: Mix,
     pub(crate) agent: Vec<Entry>,
@@ -85,6 +89,37 @@ impl Default for Body {
     }
 }
 
+/// The body and limits of the non-cooperative movers that have limits (random movers and
+/// walkers, generated or listed): each key left out is `[agents]`'s, and so are `holonomic`
+/// and `planar`.
+#[derive(Deserialize, Clone, Copy, Default, Debug, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub(crate) struct Movers {
+    pub(crate) radius: Option<f64>,
+    pub(crate) speed_min: Option<f64>,
+    pub(crate) speed_max: Option<f64>,
+    pub(crate) accel_max: Option<f64>,
+    pub(crate) yaw_rate_max: Option<f64>,
+    pub(crate) pitch_rate_max: Option<f64>,
+    pub(crate) pitch_max: Option<f64>,
+}
+
+impl Movers {
+    /// The movers' body: `agents` with the keys given here replaced.
+    pub(crate) fn body(&self, agents: &Body) -> Body {
+        Body {
+            radius: self.radius.unwrap_or(agents.radius),
+            speed_min: self.speed_min.unwrap_or(agents.speed_min),
+            speed_max: self.speed_max.unwrap_or(agents.speed_max),
+            accel_max: self.accel_max.or(agents.accel_max),
+            yaw_rate_max: self.yaw_rate_max.or(agents.yaw_rate_max),
+            pitch_rate_max: self.pitch_rate_max.or(agents.pitch_rate_max),
+            pitch_max: self.pitch_max.or(agents.pitch_max),
+            ..*agents
+        }
+    }
+}
+
 /// A generator: `kind` and its parameters (unused ones are rejected by validation).
 #[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -100,6 +135,8 @@ pub(crate) struct Layout {
     pub(crate) obstacle_radius: Option<f64>,
     pub(crate) box_fraction: Option<f64>,
     pub(crate) density: Option<f64>,
+    /// Corridor: the fraction of `count` that are walkers crossing it (the rest are robots).
+    pub(crate) walker_fraction: Option<f64>,
     /// Seed of the generator's own draws (independent of `config.seed`).
     #[serde(default)]
     pub(crate) seed: u64,
@@ -118,12 +155,12 @@ pub(crate) struct Mix {
 }
 
 /// One explicit agent. Each kind takes its own fields only (`validate.rs`): `cooperative`
-/// position, goal; `random` position; `constant_velocity` position, velocity; `waypoints`
+/// and `walker` position, goal; `random` position; `constant_velocity` position, velocity; `waypoints`
 /// waypoints; `radius` for all, `speed` and `yaw` for the two limited kinds.
 #[derive(Deserialize, Clone, Debug, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct Entry {
-    /// `cooperative`, `random`, `constant_velocity` or `waypoints`.
+    /// `cooperative`, `random`, `walker`, `constant_velocity` or `waypoints`.
     pub(crate) kind: String,
     #[serde(default)]
     pub(crate) position: Option<[f64; 3]>,
@@ -131,7 +168,7 @@ pub(crate) struct Entry {
     pub(crate) velocity: Option<[f64; 3]>,
     #[serde(default, deserialize_with = "optional_tables")]
     pub(crate) waypoints: Option<Vec<WaypointEntry>>,
-    /// Overrides `agents.radius`.
+    /// Overrides `agents.radius` (`movers.radius` for `random` and `walker`).
     pub(crate) radius: Option<f64>,
     #[serde(default)]
     pub(crate) speed: Option<f64>,

@@ -10,6 +10,20 @@ use rand::RngExt;
 /// A located problem: (field, reason).
 pub(crate) type Problem = (String, String);
 
+/// A body radius and its limits.
+#[derive(Clone, Copy)]
+pub(crate) struct BodyLimits {
+    pub(crate) radius: f64,
+    pub(crate) limits: Limits,
+}
+
+/// The bodies of the generated agents: robots (`[agents]`) and non-cooperative movers with
+/// limits (`[movers]`).
+pub(crate) struct Bodies {
+    pub(crate) robots: BodyLimits,
+    pub(crate) movers: BodyLimits,
+}
+
 fn need<T: Copy>(v: Option<T>, field: &str) -> Result<T, Problem> {
     v.ok_or_else(|| (format!("layout.{field}"), "is required by this layout kind".to_string()))
 }
@@ -42,6 +56,7 @@ fn only(l: &Layout, allowed: &[&str]) -> Result<(), Problem> {
         ("obstacle_radius", l.obstacle_radius.is_some()),
         ("box_fraction", l.box_fraction.is_some()),
         ("density", l.density.is_some()),
+        ("walker_fraction", l.walker_fraction.is_some()),
     ];
     match given.iter().find(|(name, set)| *set && !allowed.contains(name)) {
         Some((name, _)) => Err((format!("layout.{name}"), format!("is not a parameter of layout kind `{}`", l.kind))),
@@ -49,8 +64,9 @@ fn only(l: &Layout, allowed: &[&str]) -> Result<(), Problem> {
     }
 }
 
-/// The agents of a layout, with `radius` and `limits` from `[agents]`.
-pub(crate) fn generate(l: &Layout, radius: f64, limits: Limits, dt: f64) -> Result<Vec<AgentSpec>, Problem> {
+/// The agents of a layout: robots with `[agents]`'s body, walkers with `[movers]`'s.
+pub(crate) fn generate(l: &Layout, bodies: &Bodies, dt: f64) -> Result<Vec<AgentSpec>, Problem> {
+    let BodyLimits { radius, limits } = bodies.robots;
     let coop = |(s, g): (Vec3, Vec3)| AgentSpec::cooperative(s, g, radius, limits);
     let pairs = |points: Vec<Vec3>| points.into_iter().map(|p| (p, p * -1.0)).map(coop).collect();
     match l.kind.as_str() {
@@ -105,13 +121,17 @@ pub(crate) fn generate(l: &Layout, radius: f64, limits: Limits, dt: f64) -> Resu
             only(l, &["count", "width", "length", "obstacles", "obstacle_radius", "box_fraction"])?;
             obstacle_field(l, radius, limits)
         }
+        "corridor" => {
+            only(l, &["count", "length", "width", "walker_fraction"])?;
+            corridor(l, bodies)
+        }
         "table1" => {
             only(l, &[])?;
             Ok(super::builtin::table1(dt))
         }
         other => Err((
             "layout.kind".into(),
-            format!("unknown layout `{other}` (sphere, circle, crossing, swarm, obstacle_field, table1)"),
+            format!("unknown layout `{other}` (sphere, circle, crossing, swarm, obstacle_field, corridor, table1)"),
         )),
     }
 }
@@ -154,9 +174,72 @@ fn obstacle_field(l: &Layout, radius: f64, limits: Limits) -> Result<Vec<AgentSp
     Ok(out)
 }
 
+/// The distance between neighbouring lanes, and rows, of a corridor's robots, in robot
+/// radii: neighbours start clear of each other.
+const CORRIDOR_PITCH_RADII: f64 = 3.0;
+
+/// `count` agents in a corridor along x (from −length/2 to +length/2, `width` wide in y):
+/// `walker_fraction` of them walkers crossing it along y back and forth, at spread x (seeded
+/// jitter), from just outside one side to just outside the other, alternating sides; the
+/// rest robots, alternately at the west end heading east and at the east end heading west,
+/// in lanes across the width and rows queued behind their end, each bound for the mirror
+/// place behind the other end.
+fn corridor(l: &Layout, bodies: &Bodies) -> Result<Vec<AgentSpec>, Problem> {
+    let n = count(l.count, "count")?;
+    let (len, w) = (positive(need(l.length, "length")?, "length")?, positive(need(l.width, "width")?, "width")?);
+    let fraction = l.walker_fraction.unwrap_or(0.0);
+    if !(0.0..=1.0).contains(&fraction) {
+        return Err(("layout.walker_fraction".into(), "must be within [0, 1]".into()));
+    }
+    let walkers = (fraction * n as f64).round() as usize;
+    let (robot, walker) = (bodies.robots, bodies.movers);
+    let pitch = CORRIDOR_PITCH_RADII * robot.radius;
+    let lanes = (w / pitch).floor();
+    if lanes < 1.0 {
+        return Err((
+            "layout.width".into(),
+            format!("must hold one lane: at least {CORRIDOR_PITCH_RADII} · agents.radius"),
+        ));
+    }
+    if len <= pitch {
+        return Err(("layout.length".into(), format!("must exceed {CORRIDOR_PITCH_RADII} · agents.radius")));
+    }
+    // Walkers start `gap` apart in x, each jittered by a quarter of it at most.
+    let gap = len / walkers.max(1) as f64;
+    if walkers > 1 && gap / 2.0 <= 2.0 * walker.radius {
+        return Err(("layout.length".into(), "is too short for its walkers: they would start in contact".into()));
+    }
+    let lanes = lanes as usize;
+    let mut out = Vec::with_capacity(n);
+    for m in 0..n - walkers {
+        let (j, eastbound) = (m / 2, m % 2 == 0);
+        let (lane, row) = (j % lanes, j / lanes);
+        let y = (lane as f64 - (lanes - 1) as f64 / 2.0) * pitch;
+        let x = len / 2.0 + row as f64 * pitch;
+        let (start, goal) = if eastbound { (-x, x) } else { (x, -x) };
+        out.push(AgentSpec::cooperative(Vec3::new(start, y, 0.0), Vec3::new(goal, y, 0.0), robot.radius, robot.limits));
+    }
+    let mut rng = stream(l.seed, Purpose::Layout.key(), 3, 0, 0);
+    // Off the corridor by the walker's radius: clear of the outer lanes' robots.
+    let side = w / 2.0 + walker.radius;
+    for k in 0..walkers {
+        let x = -len / 2.0 + gap * (k as f64 + 0.5) + rng.random_range(-gap / 4.0..=gap / 4.0);
+        let y = if k % 2 == 0 { -side } else { side };
+        out.push(AgentSpec::walker(Vec3::new(x, y, 0.0), Vec3::new(x, -y, 0.0), walker.radius, walker.limits));
+    }
+    Ok(out)
+}
+
 /// Turns `[mix]` fractions of the cooperative agents into random and predictable movers
-/// (chosen by a seeded shuffle).
-pub(crate) fn apply_mix(specs: &mut [AgentSpec], mix: &Mix, seed: u64, speed_max: f64, dt: f64) -> Result<(), Problem> {
+/// (chosen by a seeded shuffle); the random ones take `movers`' body.
+pub(crate) fn apply_mix(
+    specs: &mut [AgentSpec],
+    mix: &Mix,
+    seed: u64,
+    speed_max: f64,
+    movers: BodyLimits,
+    dt: f64,
+) -> Result<(), Problem> {
     for (name, f) in [("random_fraction", mix.random_fraction), ("predictable_fraction", mix.predictable_fraction)] {
         if !(0.0..=1.0).contains(&f) {
             return Err((format!("mix.{name}"), "must be within [0, 1]".into()));
@@ -189,7 +272,7 @@ pub(crate) fn apply_mix(specs: &mut [AgentSpec], mix: &Mix, seed: u64, speed_max
     let n_pred = ((mix.predictable_fraction * coop.len() as f64).round() as usize).min(coop.len() - n_random);
     for &i in &coop[..n_random] {
         let s = &specs[i];
-        specs[i] = AgentSpec::random(s.position, s.yaw, s.radius, s.limits);
+        specs[i] = AgentSpec::random(s.position, s.yaw, movers.radius, movers.limits);
     }
     for &i in &coop[n_random..n_random + n_pred] {
         let s = &specs[i];

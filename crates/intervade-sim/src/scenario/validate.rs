@@ -5,7 +5,7 @@
 //! reported (`start.rs`).
 
 use super::file::{AgentSource, Body, Entry, ObstacleEntry, ScenarioFile};
-use super::layout::{apply_mix, generate, Problem};
+use super::layout::{apply_mix, generate, Bodies, BodyLimits, Problem};
 use super::Scenario;
 use crate::config::SimConfig;
 use crate::error::ScenarioError;
@@ -56,13 +56,14 @@ fn check(field: &str, x: f64, non_negative: bool) -> Result<f64, Problem> {
     Ok(x)
 }
 
-/// The limits of `[agents]`.
-fn limits(b: &Body, dt: f64) -> Result<Limits, Problem> {
-    check("agents.radius", b.radius, true)?;
-    intervade_swarm::length("agents.radius", b.radius).map_err(problem)?;
-    check("agents.speed_min", b.speed_min, true)?;
-    check("agents.speed_max", b.speed_max, true)?;
-    intervade_swarm::speed("agents.speed_max", b.speed_max).map_err(problem)?;
+/// The limits of `[agents]`, or of `[movers]` (`table` names the one in errors).
+fn limits(b: &Body, dt: f64, table: &str) -> Result<Limits, Problem> {
+    let at = |name: &str| format!("{table}.{name}");
+    check(&at("radius"), b.radius, true)?;
+    intervade_swarm::length(&at("radius"), b.radius).map_err(problem)?;
+    check(&at("speed_min"), b.speed_min, true)?;
+    check(&at("speed_max"), b.speed_max, true)?;
+    intervade_swarm::speed(&at("speed_max"), b.speed_max).map_err(problem)?;
     let optional = [
         ("accel_max", b.accel_max),
         ("yaw_rate_max", b.yaw_rate_max),
@@ -71,9 +72,9 @@ fn limits(b: &Body, dt: f64) -> Result<Limits, Problem> {
     ];
     for (name, v) in optional {
         if let Some(x) = v {
-            check(&format!("agents.{name}"), x, true)?;
+            check(&at(name), x, true)?;
             if b.holonomic {
-                return Err((format!("agents.{name}"), "must be left out when agents.holonomic = true".into()));
+                return Err((at(name), "must be left out when agents.holonomic = true".into()));
             }
         }
     }
@@ -92,16 +93,16 @@ fn limits(b: &Body, dt: f64) -> Result<Limits, Problem> {
     l.speed_min = b.speed_min;
     if b.planar {
         if b.pitch_max.is_some_and(|p| p != 0.0) {
-            return Err(("agents.pitch_max".into(), "must be 0 (or left out) when agents.planar = true".into()));
+            return Err((at("pitch_max"), "must be 0 (or left out) when agents.planar = true".into()));
         }
         l.pitch_max = 0.0;
         l.pitch_rate_max = 0.0;
     }
-    l.validate().map_err(|e| (e.field.replace("limits.", "agents."), e.reason.to_string()))?;
+    l.validate().map_err(|e| (e.field.replace("limits.", &at("")), e.reason.to_string()))?;
     Ok(l)
 }
 
-fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, Problem> {
+fn entry(k: usize, e: &Entry, bodies: &Bodies) -> Result<AgentSpec, Problem> {
     let at = |f: &str| format!("agent[{k}].{f}");
     let given = [
         ("position", e.position.is_some()),
@@ -112,13 +113,15 @@ fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, 
         ("yaw", e.yaw.is_some()),
     ];
     let allowed: &[&str] = match e.kind.as_str() {
-        "cooperative" => &["position", "goal", "radius", "speed", "yaw"],
+        "cooperative" | "walker" => &["position", "goal", "radius", "speed", "yaw"],
         "random" => &["position", "radius", "speed", "yaw"],
         "constant_velocity" => &["position", "velocity", "radius"],
         "waypoints" => &["waypoints", "radius"],
         _ => &["position", "goal", "velocity", "waypoints", "radius", "speed", "yaw"],
     };
     only_fields(at, "agent", &e.kind, &given, allowed)?;
+    let own = if matches!(e.kind.as_str(), "random" | "walker") { bodies.movers } else { bodies.robots };
+    let (radius, limits) = (own.radius, own.limits);
     let radius = match e.radius {
         Some(r) => {
             check(&at("radius"), r, true)?;
@@ -137,6 +140,7 @@ fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, 
             AgentSpec::cooperative(need(position, "position")?, need(e.goal.map(v3), "goal")?, radius, limits)
         }
         "random" => AgentSpec::random(need(position, "position")?, e.yaw.unwrap_or(0.0), radius, limits),
+        "walker" => AgentSpec::walker(need(position, "position")?, need(e.goal.map(v3), "goal")?, radius, limits),
         "constant_velocity" => {
             AgentSpec::constant_velocity(need(position, "position")?, need(e.velocity.map(v3), "velocity")?, radius)
         }
@@ -151,7 +155,7 @@ fn entry(k: usize, e: &Entry, radius: f64, limits: Limits) -> Result<AgentSpec, 
         other => {
             return Err((
                 at("kind"),
-                format!("unknown agent kind `{other}` (cooperative, random, constant_velocity, waypoints)"),
+                format!("unknown agent kind `{other}` (cooperative, random, walker, constant_velocity, waypoints)"),
             ))
         }
     };
@@ -206,8 +210,14 @@ pub(crate) fn build(file: &str, raw: ScenarioFile) -> Result<Scenario, ScenarioE
         ));
     }
     raw.config.validate().map_err(|e| ScenarioError::new(file, e.field, e.reason))?;
-    let source =
-        AgentSource { body: raw.agents, layout: raw.layout, mix: raw.mix, agent: raw.agent, obstacle: raw.obstacle };
+    let source = AgentSource {
+        body: raw.agents,
+        movers: raw.movers,
+        layout: raw.layout,
+        mix: raw.mix,
+        agent: raw.agent,
+        obstacle: raw.obstacle,
+    };
     let (agents, warnings) = agents(file, &source, &raw.config)?;
     Ok(Scenario {
         name: raw.name,
@@ -234,15 +244,19 @@ pub(crate) fn agents(
     bounded_count("obstacle", source.obstacle.len()).map_err(err)?;
     let dt = config.dt;
     let body = &source.body;
-    let lim = limits(body, dt).map_err(err)?;
+    let movers = source.movers.body(body);
+    let bodies = Bodies {
+        robots: BodyLimits { radius: body.radius, limits: limits(body, dt, "agents").map_err(err)? },
+        movers: BodyLimits { radius: movers.radius, limits: limits(&movers, dt, "movers").map_err(err)? },
+    };
     let mut agents = match &source.layout {
-        Some(l) => generate(l, body.radius, lim, dt).map_err(err)?,
+        Some(l) => generate(l, &bodies, dt).map_err(err)?,
         None => Vec::new(),
     };
     let mix_seed = source.layout.as_ref().map_or(0, |l| l.seed);
-    apply_mix(&mut agents, &source.mix, mix_seed, body.speed_max, dt).map_err(err)?;
+    apply_mix(&mut agents, &source.mix, mix_seed, body.speed_max, bodies.movers, dt).map_err(err)?;
     for (k, e) in source.agent.iter().enumerate() {
-        agents.push(entry(k, e, body.radius, lim).map_err(err)?);
+        agents.push(entry(k, e, &bodies).map_err(err)?);
     }
     for (k, o) in source.obstacle.iter().enumerate() {
         agents.push(obstacle(k, o).map_err(err)?);

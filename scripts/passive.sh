@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Passive safety against today's default (issue 14): each scenario at 200 robots on seeds
+# 1-4, `bisect,paving,orca,potential-field` under `--continuation stop` (its horizon lifted to
+# 2·dt + speed_max/accel_max of the robots) and `bisect` under the scenario's own settings.
+# The JSON rows go to out/passive/SCENARIO/{stop,default}-seedK.json; then one markdown table
+# per scenario (scripts/passive-table.py) in out/passive/passive.md, also printed.
+# The whole matrix takes hours on 2 cores; a slice:
+#   PASSIVE_SCENARIOS=pedestrians PASSIVE_SEEDS=1 PASSIVE_AGENTS=40 PASSIVE_STEPS=200 bash scripts/passive.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scenarios=${PASSIVE_SCENARIOS:-intruders predictable mixed pedestrians intruders-fast}
+seeds=${PASSIVE_SEEDS:-1 2 3 4}
+agents=${PASSIVE_AGENTS:-200}
+steps=(); [ -n "${PASSIVE_STEPS:-}" ] && steps=(--steps "$PASSIVE_STEPS")
+cargo build --release -q -p intervade-cli
+bin=target/release/intervade
+out=out/passive
+for s in $scenarios; do
+    mkdir -p "$out/$s"
+    for k in $seeds; do
+        echo "passive: $s seed $k" >&2
+        "$bin" compare "$s" --agents "$agents" --seed "$k" "${steps[@]}" --json \
+            --methods bisect,paving,orca,potential-field --continuation stop > "$out/$s/stop-seed$k.json"
+        "$bin" compare "$s" --agents "$agents" --seed "$k" "${steps[@]}" --json \
+            --methods bisect > "$out/$s/default-seed$k.json"
+    done
+done
+# shellcheck disable=SC2086 # the lists are words
+python3 scripts/passive-table.py "$out" $scenarios | tee "$out/passive.md"
