@@ -6,6 +6,8 @@
 # per scenario (scripts/passive-table.py) in out/passive/passive.md, also printed.
 # The whole matrix takes hours on 2 cores; a slice:
 #   PASSIVE_SCENARIOS=pedestrians PASSIVE_SEEDS=1 PASSIVE_AGENTS=40 PASSIVE_STEPS=200 bash scripts/passive.sh
+# PASSIVE_METHODS sets the methods run under stop; PASSIVE_TABLE=0 leaves out the table (for
+# runs split across processes: scripts/passive-table.py out/passive SCENARIO... makes it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenarios=${PASSIVE_SCENARIOS:-intruders predictable mixed pedestrians intruders-fast}
@@ -20,10 +22,12 @@ for s in $scenarios; do
     for k in $seeds; do
         echo "passive: $s seed $k" >&2
         "$bin" compare "$s" --agents "$agents" --seed "$k" "${steps[@]}" --json \
-            --methods bisect,paving,orca,potential-field --continuation stop > "$out/$s/stop-seed$k.json"
+            --methods "${PASSIVE_METHODS:-bisect,paving,orca,potential-field}" --continuation stop \
+            > "$out/$s/stop-seed$k.json"
         "$bin" compare "$s" --agents "$agents" --seed "$k" "${steps[@]}" --json \
             --methods bisect > "$out/$s/default-seed$k.json"
     done
 done
+[ "${PASSIVE_TABLE:-1}" = 0 ] && exit 0
 # shellcheck disable=SC2086 # the lists are words
 python3 scripts/passive-table.py "$out" $scenarios | tee "$out/passive.md"

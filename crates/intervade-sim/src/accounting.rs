@@ -9,7 +9,8 @@
 //! `rho_i + rho_j`; a collision is counted once per episode (the pair was not in
 //! contact the step before); a guarantee violation is counted per pair-step in contact that
 //! a proof in force covered (`AgentDecision::covers`): this step's proved-free decision, or
-//! under `Continuation::Stop` the last one while the agent brakes on fallbacks ([`KeptProofs`]).
+//! under `Continuation::Stop` the last one while the agent brakes on fallbacks, and none while
+//! it is at rest ([`KeptProofs`]).
 //!
 //! Each new episode gives each controlled agent in it a verdict: at fault if it moved during
 //! the step the episode began, not at fault if it was at rest. The other excuse,
@@ -109,6 +110,8 @@ impl KeptProofs {
 
     /// Per agent, the decision whose proof is in force this step: this step's, or the kept
     /// one when this step's is a fallback and the agent still moves (`velocity` over the step).
+    /// Under `Stop` none while the agent is at rest: its proofs end there (a contact then
+    /// finds it still, which passive safety allows).
     pub(crate) fn in_force<'a>(
         &'a self,
         decided: &[Option<&'a AgentDecision>],
@@ -118,6 +121,7 @@ impl KeptProofs {
             .iter()
             .enumerate()
             .map(|(i, &d)| match (d, self.last.get(i)) {
+                _ if self.stop && velocity[i].norm() == 0.0 => None,
                 (Some(now), Some(Some(kept))) if self.continues(now, velocity[i]) => Some(kept),
                 _ => d,
             })
@@ -347,6 +351,7 @@ mod tests {
         assert!(step(&mut kept, &fallback, 0.25), "still braking");
         assert!(!step(&mut kept, &fallback, 0.0), "at rest: the proof ended");
         assert!(!step(&mut kept, &fallback, 0.5), "moving again after rest: no proof in force");
+        assert!(!step(&mut kept, &proved, 0.0), "a proof at rest covers no contact: it ends at rest");
         assert!(step(&mut kept, &proved, 1.0));
         assert!(step(&mut kept, &fallback, 0.5));
     }
