@@ -7,7 +7,8 @@ use crate::{AgentKind, ScenarioError};
 impl Scenario {
     /// This scenario with `n` moving agents. A generated one (a `[layout]` with a `count`) is
     /// generated anew under the current settings with `count` = `n` divided among the
-    /// layout's `flows` (rounded up), `[mix]`, listed agents and obstacles applied as on load;
+    /// layout's `flows` (rounded up; a `circle` grown by `count` over the file's, keeping the
+    /// spacing of its agents), `[mix]`, listed agents and obstacles applied as on load;
     /// then, as for a listed one, the first `n` moving agents are kept. Obstacles are always
     /// kept. Agents changed by hand since the load are not seen by a generated scenario.
     /// `n` is at most [`Scenario::MAX_AGENTS`].
@@ -22,10 +23,18 @@ impl Scenario {
             let mut source = source.clone();
             if let Some(layout) = source.layout.as_mut() {
                 let flows = layout.flows.filter(|&f| f > 0).unwrap_or(1);
-                layout.count = Some(n.div_ceil(flows));
+                let count = n.div_ceil(flows);
+                // More agents on a circle than it was drawn for: the circle grows with them,
+                // keeping their spacing (at the file's radius they would start in contact).
+                if let (true, Some(r), Some(was)) = (layout.kind == "circle", layout.radius, layout.count) {
+                    if count > was && was > 0 {
+                        layout.radius = Some(r * count as f64 / was as f64);
+                    }
+                }
+                layout.count = Some(count);
             }
+            // The file's layout stays the source: resizing again starts from it.
             out.agents = validate::agents(&self.file, &source, &self.config)?.0;
-            out.source = Some(source);
         }
         let mut moving = 0;
         out.agents.retain(|a| {
@@ -72,6 +81,18 @@ mod tests {
         assert_eq!((&r.name, &r.config, r.max_steps), (&s.name, &s.config, s.max_steps));
         // Resizing again starts from the file's layout, not from the last count.
         assert_eq!(r.with_agents(s.agents.len()).unwrap().agents, s.agents);
+    }
+
+    #[test]
+    fn a_circle_grows_with_more_agents_and_keeps_its_spacing() {
+        let s = Scenario::load("intruders").unwrap();
+        let radius = s.agents[0].position.norm();
+        let r = s.with_agents(200).unwrap();
+        assert_eq!(moving(&r), 200);
+        assert!((r.agents[0].position.norm() - 2.0 * radius).abs() < 1e-9, "the radius doubles with the count");
+        let gap = |s: &Scenario| (s.agents[1].position - s.agents[0].position).norm();
+        assert!((gap(&r) - gap(&s)).abs() < 1e-3 * gap(&s), "{} against {}", gap(&r), gap(&s));
+        assert!(r.warnings().is_empty(), "{:?}", r.warnings());
     }
 
     #[test]
