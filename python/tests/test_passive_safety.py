@@ -2,8 +2,8 @@
 continuation="stop", a command proved free, followed by braking to rest, never meets a
 secondary while the primary still moves, whatever the secondary does within its model:
 random movers over stops of up to about 40 steps, driven at random or steered at the
-primary as fast as their limits allow; braking neighbours over the whole horizon, rest
-included. Checked in continuous time."""
+primary as fast as their limits allow; braking neighbours, known movers and obstacles over
+the whole horizon, rest included. Checked in continuous time."""
 
 from __future__ import annotations
 
@@ -112,9 +112,10 @@ def check(method: iv.Config, case) -> tuple[int, int]:
         moving = [piece for piece in path if np.linalg.norm(piece[3]) > 0.0]
         stop_steps = 1 + math.ceil(c.speed / (lim.accel_max * dt))
         for t in truths:
-            # A braking neighbour is kept clear of over the whole horizon; anything else
-            # only while the primary moves.
-            checked = path if t.kind == "cooperative" and t.brakes_after else moving
+            # A mover that may do anything is kept clear of while the primary moves; a braking
+            # neighbour, a known mover or an obstacle over the whole horizon.
+            free_to_roam = t.kind == "random" or (t.kind == "cooperative" and not t.brakes_after)
+            checked = moving if free_to_roam else path
             if not checked:
                 continue
             dists = [min_distance(checked, t, rng, horizon) for _ in range(MOTIONS_PER_COMMAND)]

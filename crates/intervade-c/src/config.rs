@@ -60,7 +60,8 @@ pub enum intervade_continuation {
     /// `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
     INTERVADE_CONTINUATION_BRAKE = 1,
     /// Passive safety: brakes after the step down to rest (`speed_min` must be 0), each test
-    /// ending once every command of its box is at rest, except against braking neighbours.
+    /// against a random mover ending once every command of its box is at rest (braking
+    /// neighbours, known movers and obstacles over the whole horizon).
     /// Needs `fallback = INTERVADE_FALLBACK_BRAKE` and a horizon of at least
     /// `execution.delay + dt + (speed_max + execution.speed)/accel_max`.
     INTERVADE_CONTINUATION_STOP = 2,

@@ -2,7 +2,8 @@
 //! proved free, followed by braking to rest, never meets a secondary while the primary still
 //! moves, whatever the secondary does within its model: random movers over stops of up to
 //! about 40 steps (past the reach's kept steps), driven at random or steered at the primary
-//! as fast as their limits allow; braking neighbours over the whole horizon, rest included.
+//! as fast as their limits allow; braking neighbours, known movers and obstacles over the
+//! whole horizon, rest included.
 //! Checked in continuous time; one contact fails the test.
 
 #[cfg(feature = "f32")]
@@ -106,10 +107,14 @@ fn check(seed: u64, method: Method) -> Result<(usize, usize), TestCaseError> {
         let stop_steps = 1 + (wide(c.speed) / (accel * dt_wide)).ceil() as usize;
         let moves = moving(&path);
         for (truth, radius) in &problem.truths {
-            let braking = matches!(truth, Truth::Random { shared: Some(_), brakes_after: true, .. });
-            // A braking neighbour is kept clear of over the whole horizon; anything else
-            // only while the primary moves.
-            let checked = if braking { &path } else { &moves };
+            // A mover that may do anything is kept clear of while the primary moves; a braking
+            // neighbour, a known mover or an obstacle over the whole horizon.
+            let free_to_roam = match truth {
+                Truth::Random { shared: Some(_), brakes_after, .. } => !brakes_after,
+                Truth::Random { .. } => true,
+                _ => false,
+            };
+            let checked = if free_to_roam { &moves } else { &path };
             let mut motions: Vec<Sampled> =
                 (0..MOTIONS_PER_COMMAND).map(|_| truth.sample(&mut rng, wide(horizon))).collect();
             motions.extend(pursuer(truth, &mut rng, &path, wide(horizon)));

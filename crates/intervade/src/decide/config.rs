@@ -97,9 +97,9 @@ pub enum Continuation {
     /// `2·dt + (speed_max − speed_min)/accel_max` makes braking always provable.
     Brake,
     /// Passive safety: brakes after the step as under `Brake`, down to rest (the agent's
-    /// `speed_min` must be 0), and each test ends when every command of its box is at rest
-    /// (`PrimaryMotion::rest_after`), except against a braking neighbour, which is kept clear
-    /// of over the whole horizon. The horizon is lifted to the longest stop, and the fallback
+    /// `speed_min` must be 0), and a test against a mover that may do anything (random) ends
+    /// when every command of its box is at rest (`PrimaryMotion::rest_after`); braking
+    /// neighbours, known movers and obstacles are kept clear of over the whole horizon. The horizon is lifted to the longest stop, and the fallback
     /// must be `Brake`: it continues the last proved stop (`docs/guarantee.md`, "Passive
     /// safety").
     Stop,

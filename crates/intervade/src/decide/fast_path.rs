@@ -65,7 +65,7 @@ pub(crate) fn cull_and_try<'s>(
         let reach = inflated(contact_distance(agent.radius, s.radius, config.margin), inflation);
         let motion = motion.as_ref().filter(|_| fast.all_free);
         if let (Some(m), Some(ball)) = (motion, s.reach_ball()) {
-            if free_of_reach_ball(m, &ball, reach, m.test_horizon(horizon, s.brakes())) {
+            if free_of_reach_ball(m, &ball, reach, m.test_horizon(horizon, s.watched_at_rest())) {
                 // Its preparation's errors are still reported.
                 s.check_horizon(horizon)?;
                 *slot = None;

@@ -34,7 +34,7 @@ impl PavingTests for Problem<'_, '_> {
         (0..self.secondaries.len()).filter(|&j| active.contains(j)).any(|j| {
             let Some(s) = &self.secondaries[j] else { return false };
             // Under `Continuation::Stop` a contact once at rest does not count against a box.
-            let horizon = motion.test_horizon(self.horizon, s.brakes());
+            let horizon = motion.test_horizon(self.horizon, s.watched_at_rest());
             certain_collision(&motion, b, s, self.reach_lower(s), horizon)
         })
     }

@@ -48,26 +48,27 @@ pub struct PrimaryMotion {
     /// holds `v(c)` over the whole horizon.
     pub then: Option<BrakingPath>,
     /// `Continuation::Stop`: a time from which every command of the box has the primary at
-    /// rest. A test ends there, except against a braking neighbour (`Prepared::brakes`): a
-    /// contact after it finds the primary still, which passive safety allows
-    /// (`docs/guarantee.md`, "Passive safety"). `None`: tests run over the whole horizon.
+    /// rest. A test against a mover that may do anything ends there
+    /// (`Prepared::watched_at_rest`): a contact after it finds the primary still, which passive
+    /// safety allows (`docs/guarantee.md`, "Passive safety"). `None`: tests run over the whole
+    /// horizon.
     pub rest_after: Option<Real>,
 }
 
 impl PrimaryMotion {
     /// Whether a test against `s` need not look at times from `t0` on: the primary is at rest
-    /// there and `s` is not a braking neighbour.
+    /// there and `s` may do anything.
     #[inline]
     pub(crate) fn rests_from(&self, t0: Real, s: &Prepared) -> bool {
-        self.rest_after.is_some_and(|r| t0 >= r) && !s.brakes()
+        self.rest_after.is_some_and(|r| t0 >= r) && !s.watched_at_rest()
     }
 
     /// The part of `[0, horizon]` a test against a secondary must look at: up to the rest
-    /// time, unless the secondary is a braking neighbour (`braking`).
+    /// time, unless the secondary is `watched` at rest.
     #[inline]
-    pub(crate) fn test_horizon(&self, horizon: Real, braking: bool) -> Real {
+    pub(crate) fn test_horizon(&self, horizon: Real, watched: bool) -> Real {
         match self.rest_after {
-            Some(r) if !braking => horizon.min(r),
+            Some(r) if !watched => horizon.min(r),
             _ => horizon,
         }
     }

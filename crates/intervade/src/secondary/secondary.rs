@@ -107,10 +107,14 @@ impl<'a> Secondary<'a> {
         }
     }
 
-    /// Whether it is a cooperative neighbour that brakes after its shared step: prepared as
-    /// its braking path ([`Prepared::brakes`]).
-    pub fn brakes(&self) -> bool {
-        matches!(&self.motion, Motion::Cooperative(c) if c.brakes_after && c.shared.is_some())
+    /// [`Prepared::watched_at_rest`] before preparing: all but a random mover and a
+    /// cooperative one that is not a braking path.
+    pub fn watched_at_rest(&self) -> bool {
+        match &self.motion {
+            Motion::Random(_) => false,
+            Motion::Cooperative(c) => c.brakes_after && c.shared.is_some(),
+            _ => true,
+        }
     }
 
     /// For a random or cooperative mover, where its speed limit alone keeps it: what the
@@ -167,11 +171,13 @@ impl<'a> Secondary<'a> {
 }
 
 impl Prepared<'_> {
-    /// Whether it is a cooperative neighbour that brakes after its step (`brakes_after`):
-    /// the one secondary a test under `Continuation::Stop` keeps looking at once the primary
-    /// is at rest, since that neighbour's own proof assumed the primary's stop.
-    pub fn brakes(&self) -> bool {
-        matches!(self.motion, PreparedMotion::Braking(_))
+    /// Whether a test under `Continuation::Stop` keeps looking at it once the primary is at
+    /// rest: a cooperative neighbour that brakes after its step (`brakes_after`), whose own
+    /// proof assumed the primary's stop, and a mover on a known path or an obstacle, which a
+    /// robot able to keep out of its way should not wait for at rest. Only the movers that
+    /// may do anything (random, and cooperative ones modelled so) are let go at rest.
+    pub fn watched_at_rest(&self) -> bool {
+        !matches!(self.motion, PreparedMotion::Reach(_))
     }
 
     /// Positions over the slice `[t0, t1]`.
