@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """One markdown table per scenario from the JSON rows of scripts/passive.sh.
 
-Usage: passive-table.py OUT_DIR SCENARIO...  (reads OUT_DIR/SCENARIO/{stop,default}-seed*.json,
+Usage: passive-table.py OUT_DIR SCENARIO...  (reads OUT_DIR/SCENARIO/{stop,default}*-seed*.json,
 each a list of `intervade compare --json` rows). A row of a table is a method under a mode
 (`stop`: `--continuation stop`; `default`: the scenario's settings), over the seeds found:
 counts summed, the reached fraction and the makespan averaged. A field missing from any of
@@ -30,7 +30,7 @@ def runs(directory):
     """{(method, mode): [row of each seed]}, in the order methods first appear, and the seeds."""
     rows, seeds = {}, set()
     for mode in MODES:
-        for path in sorted(directory.glob(f"{mode}-seed*.json")):
+        for path in sorted(directory.glob(f"{mode}*-seed*.json")):
             seeds.add(re.sub(r"^.*-seed", "", path.stem))
             for row in json.loads(path.read_text()):
                 rows.setdefault((row["method"], mode), []).append(row)

@@ -6,8 +6,9 @@
 # per scenario (scripts/passive-table.py) in out/passive/passive.md, also printed.
 # The whole matrix takes hours on 2 cores; a slice:
 #   PASSIVE_SCENARIOS=pedestrians PASSIVE_SEEDS=1 PASSIVE_AGENTS=40 PASSIVE_STEPS=200 bash scripts/passive.sh
-# PASSIVE_METHODS sets the methods run under stop; PASSIVE_TABLE=0 leaves out the table (for
-# runs split across processes: scripts/passive-table.py out/passive SCENARIO... makes it).
+# PASSIVE_METHODS sets the methods run under stop, PASSIVE_PART names their file apart
+# (stop-PART-seedK.json), PASSIVE_DEFAULT=0 leaves out the default runs, PASSIVE_TABLE=0 the
+# table (for runs split across processes: scripts/passive-table.py out/passive SCENARIO...).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenarios=${PASSIVE_SCENARIOS:-intruders predictable mixed pedestrians intruders-fast}
@@ -23,7 +24,8 @@ for s in $scenarios; do
         echo "passive: $s seed $k" >&2
         "$bin" compare "$s" --agents "$agents" --seed "$k" "${steps[@]}" --json \
             --methods "${PASSIVE_METHODS:-bisect,paving,orca,potential-field}" --continuation stop \
-            > "$out/$s/stop-seed$k.json"
+            > "$out/$s/stop${PASSIVE_PART:+-$PASSIVE_PART}-seed$k.json"
+        [ "${PASSIVE_DEFAULT:-1}" = 0 ] && continue
         "$bin" compare "$s" --agents "$agents" --seed "$k" "${steps[@]}" --json \
             --methods bisect > "$out/$s/default-seed$k.json"
     done
