@@ -24,6 +24,8 @@ COLUMNS = [
     ("empty free set steps", "empty_free_set_steps", "sum"),
 ]
 MODES = ["stop", "default"]
+# The methods whose decisions the continuation changes.
+INTERVAL_METHODS = {"bisect", "paving", "seed"}
 
 
 def runs(directory):
@@ -32,7 +34,11 @@ def runs(directory):
     for mode in MODES:
         for path in sorted(directory.glob(f"{mode}*-seed*.json")):
             seeds.add(re.sub(r"^.*-seed", "", path.stem))
-            for row in json.loads(path.read_text()):
+            try:
+                parsed = json.loads(path.read_text())
+            except json.JSONDecodeError as e:
+                sys.exit(f"passive-table.py: {path}: not JSON ({e}): is a run still writing it?")
+            for row in parsed:
                 rows.setdefault((row["method"], mode), []).append(row)
     return rows, sorted(seeds, key=lambda s: (len(s), s))
 
@@ -54,15 +60,17 @@ def table(name, directory):
     lines = [
         f"## {name}",
         "",
-        f"{first.get('agents', '?')} agents, {first.get('steps', '?')} steps, seeds {', '.join(seeds)}"
-        " (counts summed over the seeds, the reached fraction and makespan averaged).",
+        f"{first.get('agents', '?')} agents, seeds {', '.join(seeds)} (counts summed over the seeds, the"
+        " reached fraction and makespan averaged; ORCA and the potential field prove nothing, so the"
+        " continuation does not change them: their mode is \"—\").",
         "",
         "| method | mode | " + " | ".join(h for h, _, _ in COLUMNS) + " |",
         "| --- | --- | " + " | ".join("---:" for _ in COLUMNS) + " |",
     ]
     for (method, mode), per_seed in rows.items():
         cells = [cell([r.get(field) for r in per_seed], how) for _, field, how in COLUMNS]
-        lines.append(f"| {method} | {mode} | " + " | ".join(cells) + " |")
+        shown = mode if method in INTERVAL_METHODS else "—"
+        lines.append(f"| {method} | {shown} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
 
