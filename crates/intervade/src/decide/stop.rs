@@ -73,7 +73,8 @@ mod tests {
     fn the_horizon_must_hold_the_longest_stop() {
         // dt 0.125 + 2 m/s / 2 m/s² = 1.125 s.
         let needed = stop_horizon(&limits(0.0), 0.125, &ExecutionError::ZERO);
-        assert!((needed - 1.125).abs() < 1e-12 && needed >= 1.125);
+        // Rounded up a few times: within a few ulps above (in both precisions).
+        assert!(needed >= 1.125 && needed - 1.125 < 8.0 * Real::EPSILON);
         assert_eq!(stop(needed).check_stop(&limits(0.0)), Ok(()));
         assert_eq!(stop(1.0).check_stop(&limits(0.0)).unwrap_err().field, "config.horizon");
     }
