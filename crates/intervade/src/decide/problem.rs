@@ -22,16 +22,16 @@ pub fn primary_motion(agent: &Agent, b: &CommandBox, config: &Config) -> Primary
     let direction = direction_enclosure(b.yaw, b.pitch);
     let p = agent.state.position;
     let then = config.continuation.brakes().then(|| braking_path(p, &agent.limits, b, direction, config.dt));
-    let rest_after = rest_after(config, then.as_ref());
+    let stops = config.continuation == Continuation::Stop;
+    let rest_after = rest_after(stops, config.execution.delay, then.as_ref());
     PrimaryMotion { position: p, velocity: direction.mul_interval(b.speed), then, rest_after }
 }
 
-/// Under `Continuation::Stop`, when the body is at rest on `then` (the braking path of an
-/// executed box): its rest time, `delay` later (the body follows the command that late;
+/// Under `Continuation::Stop` (`stops`), when the body is at rest on `then` (the braking path
+/// of an executed box): its rest time, `delay` later (the body follows the command that late;
 /// rounded up).
-fn rest_after(config: &Config, then: Option<&BrakingPath>) -> Option<Real> {
-    let path = then.filter(|_| config.continuation == Continuation::Stop)?;
-    let delay = config.execution.delay;
+fn rest_after(stops: bool, delay: Real, then: Option<&BrakingPath>) -> Option<Real> {
+    let path = then.filter(|_| stops)?;
     Some(if delay > 0.0 { up(path.rest_time() + delay) } else { path.rest_time() })
 }
 
@@ -84,9 +84,8 @@ pub(crate) struct Problem<'a, 's> {
     /// The step and the limits, when the agent brakes after the step (`Continuation::Brake`
     /// or `Stop`).
     braking: Option<(Real, Limits)>,
-    /// The configuration's continuation and execution error, which set when a box's commands
-    /// are at rest (`Continuation::Stop`).
-    config: Config,
+    /// Under `Continuation::Stop`: tests end once a box's commands are at rest.
+    stops: bool,
     pub(crate) secondaries: &'a [Option<Prepared<'s>>],
     /// `U`: its tests are the ones a decision reports.
     admissible: CommandBox,
@@ -122,7 +121,7 @@ impl<'a, 's> Problem<'a, 's> {
             horizon: config.horizon,
             time: config.time,
             braking: config.continuation.brakes().then_some((config.dt, agent.limits)),
-            config: *config,
+            stops: config.continuation == Continuation::Stop,
             secondaries,
             admissible: *admissible,
             tests: 0,
@@ -171,7 +170,7 @@ impl<'a, 's> Problem<'a, 's> {
     pub(crate) fn commanded_motion(&mut self, b: &CommandBox) -> PrimaryMotion {
         let direction = self.direction(b);
         let then = self.then(b, direction);
-        let rest_after = rest_after(&self.config, then.as_ref());
+        let rest_after = rest_after(self.stops, self.execution.delay, then.as_ref());
         PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then, rest_after }
     }
 
@@ -243,7 +242,7 @@ impl<'a, 's> Problem<'a, 's> {
         let b = executed(&CommandBox::point(*c), &self.execution);
         let direction = direction_enclosure(b.yaw, b.pitch);
         let then = self.then(&b, direction);
-        let rest_after = rest_after(&self.config, then.as_ref());
+        let rest_after = rest_after(self.stops, self.execution.delay, then.as_ref());
         let motion =
             PrimaryMotion { position: self.position, velocity: direction.mul_interval(b.speed), then, rest_after };
         let mut least = Real::INFINITY;
