@@ -51,6 +51,7 @@ from ._native import (
 from ._native import (
     AgentDecision,
     Against,
+    Localiser,
     Measured,
     Message,
     Mover,
@@ -100,6 +101,7 @@ __all__ = [
     # The swarm façade and the per-robot decision.
     "AgentDecision",
     "Against",
+    "Localiser",
     "Measured",
     "Message",
     "Mover",

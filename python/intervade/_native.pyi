@@ -1306,6 +1306,22 @@ class Obstacle:
         """"sphere" or "box"."""
     def __eq__(self, other: object) -> bool: ...
 
+class Localiser:
+    """Set-membership localisation (docs/guarantee.md, "Localisation") for a robot that holds each
+    command `dt` seconds and executes it within `execution` (a dict of `delay`, `speed`,
+    `heading`, `position`, `position_rate`, each absent key 0; None: exact). `localise(m)`
+    returns the estimate at `m.time`; `executes(c)` records the command it then runs.
+    """
+
+    def __init__(self, dt: float, execution: Optional[Dict[str, float]] = None) -> None: ...
+    def localise(self, measured: Measured) -> Measured:
+        """The estimate at the time of `measured`: its position box intersected with the
+        prediction of the last estimate under the executed command (when that covers the
+        time since, at most `dt`, and the two meet); `measured` itself otherwise.
+        """
+    def executes(self, command: Command) -> None:
+        """Records that from the last estimate on the robot executes `command` for one step."""
+
 class Robot:
     """A cooperative robot deciding on board (`intervade_swarm::Robot`): its id (unique among
     the robots that talk to each other), body radius, declared limits, target (at most one

@@ -69,6 +69,10 @@ pub struct ScenarioArgs {
     /// Look-ahead of the interval methods in seconds (overrides the scenario's).
     #[arg(long, value_name = "S")]
     pub horizon: Option<f64>,
+    /// What an interval method does when no command is proved free (overrides the scenario's;
+    /// `stop` requires brake).
+    #[arg(long, value_name = "max_clearance|brake")]
+    pub fallback: Option<String>,
 }
 
 /// `intervade simulate`.

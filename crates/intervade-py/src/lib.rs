@@ -16,6 +16,7 @@ mod decide;
 mod errors;
 mod execution;
 mod json;
+mod localiser;
 mod message;
 mod model;
 mod mover;
@@ -69,6 +70,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<mover::PyMover>()?;
     m.add_class::<mover::PyObstacle>()?;
     m.add_class::<robot::PyRobot>()?;
+    m.add_class::<localiser::PyLocaliser>()?;
     m.add_class::<swarm::PyOutcome>()?;
     m.add_class::<swarm::PySwarm>()?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;

@@ -17,7 +17,8 @@ use serde::{Deserialize, Serialize};
 /// axis, given as `measured ± position`, which contains the truth. Non-cooperative movers
 /// are sensed with position and velocity noise, `delay_steps` old, widened by what their
 /// limits allow over the delay. Cooperative agents know their own speed and heading (the
-/// command they hold) and share them exactly.
+/// command they hold) and share them exactly; by default each intersects its measured
+/// position with where its last estimate and executed command put it (`localisation`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Noise {
@@ -28,6 +29,20 @@ pub struct Noise {
     /// Measurements of non-cooperative movers are this many steps old (at most
     /// [`SimConfig::MAX_DELAY_STEPS`]).
     pub delay_steps: usize,
+    /// What a cooperative agent knows of its position.
+    pub localisation: Localisation,
+}
+
+/// What a cooperative agent knows of its own position (`docs/guarantee.md`, "Localisation").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Localisation {
+    /// Its measurement intersected with the prediction of its last estimate under the command
+    /// it executed (`intervade_swarm::Localiser`).
+    #[default]
+    Contracted,
+    /// Its measurement alone.
+    Measured,
 }
 
 /// Settings of a simulation run.

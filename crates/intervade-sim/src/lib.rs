@@ -65,7 +65,7 @@ pub use compare::{
     compare, compare_scenario, compare_with, distinct_methods, CompareOptions, CompareRun, DEFAULT_COMPARE_METHODS,
 };
 pub use config::{
-    IntervalParams, MethodKind, Noise, OrcaParams, PotentialParams, Preference, SimConfig, UndecidedModel,
+    IntervalParams, Localisation, MethodKind, Noise, OrcaParams, PotentialParams, Preference, SimConfig, UndecidedModel,
 };
 pub use error::{ScenarioError, SimError};
 pub use intervade_swarm::{clamp_velocity, holonomic};

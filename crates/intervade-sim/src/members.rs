@@ -3,14 +3,14 @@
 //! as movers, static obstacles as obstacles; and each step, what the
 //! swarm is told of them (through the simulator's sensing).
 
-use crate::config::SimConfig;
+use crate::config::{Localisation, SimConfig};
 use crate::error::SimError;
 use crate::sensing::{localise, sense_mover, History};
 use crate::simulation::SimAgent;
 use crate::spec::{AgentKind, Path, Shape};
 use intervade::secondary::Obstacle;
 use intervade::IBox3;
-use intervade_swarm::{Id, Measured, MoverMotion, Swarm, Target};
+use intervade_swarm::{Id, Localiser, Measured, MoverMotion, Swarm, Target};
 
 /// Tolerance of a waypoint mover's path (m): it follows it exactly, up to rounding.
 const PATH_TOLERANCE: f64 = 1e-9;
@@ -42,11 +42,13 @@ pub(crate) fn join(swarm: &mut Swarm, a: &SimAgent) -> Result<Id, SimError> {
     }
 }
 
-/// Tells the swarm what is measured of every agent at `step` (time `now`).
+/// Tells the swarm what is measured of every agent at `step` (time `now`), a cooperative
+/// agent's position through its localiser (`c.noise.localisation`).
 pub(crate) fn measure(
     swarm: &mut Swarm,
     c: &SimConfig,
     agents: &[SimAgent],
+    localisers: &mut [Localiser],
     history: &History,
     step: usize,
     now: f64,
@@ -54,7 +56,14 @@ pub(crate) fn measure(
     for a in agents {
         let id = a.id as Id;
         match &a.kind {
-            AgentKind::Cooperative => swarm.set_state(id, localise(&c.noise, c.seed, step, a, now))?,
+            AgentKind::Cooperative => {
+                let measured = localise(&c.noise, c.seed, step, a, now);
+                let known = match c.noise.localisation {
+                    Localisation::Contracted => localisers[a.id].localise(measured)?,
+                    Localisation::Measured => measured,
+                };
+                swarm.set_state(id, known)?
+            }
             AgentKind::Random | AgentKind::Walker(_) => {
                 let r = sense_mover(history, &c.noise, c.seed, step, a.id, &a.limits, c.dt);
                 swarm.set_mover_motion(

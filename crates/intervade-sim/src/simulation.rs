@@ -7,7 +7,7 @@ use crate::metrics::{Metrics, StepSeries};
 use crate::sensing::History;
 use crate::spec::{AgentId, AgentKind, AgentSpec};
 use intervade::{AgentState, Command, Continuation, Limits, Vec3};
-use intervade_swarm::Swarm;
+use intervade_swarm::{Localiser, Swarm};
 
 /// An agent as the simulation holds it (read back with [`Simulation::agents`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -89,6 +89,8 @@ pub struct Simulation {
     pub(crate) agents: Vec<SimAgent>,
     pub(crate) steps_done: usize,
     pub(crate) history: History,
+    /// What each agent knows of its own position, step to step.
+    pub(crate) localisers: Vec<Localiser>,
     pub(crate) trajectories: Vec<Vec<Vec3>>,
     pub(crate) series: StepSeries,
     pub(crate) totals: Totals,
@@ -109,6 +111,7 @@ impl Simulation {
             agents: Vec::new(),
             steps_done: 0,
             history: History::default(),
+            localisers: Vec::new(),
             trajectories: Vec::new(),
             series: StepSeries::default(),
             totals: Totals { kept_proofs, ..Totals::default() },
@@ -130,6 +133,7 @@ impl Simulation {
         let added = crate::members::join(&mut self.swarm, &agent)?;
         debug_assert_eq!(added, id as u64, "the swarm's ids are the simulation's indices");
         self.trajectories.push(vec![agent.state.position]);
+        self.localisers.push(Localiser::new(self.config.dt, self.config.interval.execution)?);
         self.agents.push(agent);
         Ok(id)
     }

@@ -69,7 +69,7 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
     sim.history.push(sim.agents.iter().map(|a| a.state).collect(), keep);
     let c = &sim.config;
     let (step, time, dt) = (sim.steps_done, sim.time(), c.dt);
-    crate::members::measure(&mut sim.swarm, c, &sim.agents, &sim.history, step, time)?;
+    crate::members::measure(&mut sim.swarm, c, &sim.agents, &mut sim.localisers, &sim.history, step, time)?;
     let cpu_sensed = process_cpu_seconds();
     let outcome = sim.swarm.decide(time)?;
     let cpu_decided = process_cpu_seconds();
@@ -93,6 +93,9 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
             _ => commands[a.id].velocity(),
         })
         .collect();
+    for d in &outcome.decisions {
+        sim.localisers[d.id as usize].executes(d.command)?;
+    }
     let proved: Vec<bool> = decided.iter().map(|d| d.is_some_and(|d| d.proved_free)).collect();
     let cpu_moving = process_cpu_seconds();
     let in_force = sim.totals.kept_proofs.in_force(&decided, &velocity);

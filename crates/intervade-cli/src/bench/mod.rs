@@ -150,6 +150,7 @@ pub fn run(a: &BenchArgs) -> CliResult<()> {
             strategy: None,
             continuation: None,
             horizon: None,
+            fallback: None,
         };
         let scenario = load(&args)?;
         name.clone_from(&scenario.name);

@@ -4,7 +4,7 @@
 
 mod overrides;
 
-pub use overrides::{parse_continuation, parse_method, parse_strategy};
+pub use overrides::{parse_continuation, parse_fallback, parse_method, parse_strategy};
 
 use crate::args::ScenarioArgs;
 use crate::cli_error::{CliError, CliResult};
@@ -58,19 +58,27 @@ fn longest_stop(scenario: &Scenario) -> CliResult<Option<f64>> {
     Ok(longest)
 }
 
-/// Applies `--continuation` and `--horizon`. Under `stop` the fallback is `brake` (the core
-/// requires it), and the horizon must hold the robots' longest stop; left to the scenario,
-/// a shorter one is lifted to that stop plus a step, what braking neighbours need.
+/// Applies `--fallback`, `--continuation` and `--horizon`. Under `stop` the fallback is
+/// `brake` (the core requires it), and the horizon must hold the robots' longest stop; left
+/// to the scenario, a shorter one is lifted to that stop plus a step, what braking
+/// neighbours need.
 fn continuation_and_horizon(args: &ScenarioArgs, scenario: &mut Scenario) -> CliResult<()> {
     if let Some(h) = args.horizon {
         scenario.config.horizon = h;
         scenario.config.validate().map_err(|e| CliError::usage("--horizon", e.reason))?;
     }
-    let Some(name) = &args.continuation else { return Ok(()) };
-    let continuation = parse_continuation("--continuation", name)?;
-    scenario.config.interval.continuation = continuation;
-    if continuation != Continuation::Stop {
+    let fallback = args.fallback.as_deref().map(|f| parse_fallback("--fallback", f)).transpose()?;
+    if let Some(f) = fallback {
+        scenario.config.interval.fallback = f;
+    }
+    if let Some(name) = &args.continuation {
+        scenario.config.interval.continuation = parse_continuation("--continuation", name)?;
+    }
+    if scenario.config.interval.continuation != Continuation::Stop {
         return Ok(());
+    }
+    if fallback.is_some_and(|f| f != Fallback::Brake) {
+        return Err(CliError::usage("--fallback", "must be brake under the stop continuation (passive safety)"));
     }
     scenario.config.interval.fallback = Fallback::Brake;
     let Some(stop) = longest_stop(scenario)? else { return Ok(()) };

@@ -1,7 +1,7 @@
-//! Method, strategy and continuation names from the command line.
+//! Method, strategy, continuation and fallback names from the command line.
 
 use crate::cli_error::{CliError, CliResult};
-use intervade::{Continuation, Strategy};
+use intervade::{Continuation, Fallback, Strategy};
 use intervade_sim::MethodKind;
 
 /// A method name (`bisect`, `potential-field`, ...); `flag` names the option in errors.
@@ -27,6 +27,13 @@ pub fn parse_continuation(flag: &str, name: &str) -> CliResult<Continuation> {
         .map_err(|_| CliError::usage(flag, format!("unknown continuation `{name}` (hold, brake, stop)")))
 }
 
+/// A fallback name (`max_clearance`, `brake`; `-` may replace `_`).
+pub fn parse_fallback(flag: &str, name: &str) -> CliResult<Fallback> {
+    let snake = name.trim().replace('-', "_");
+    serde_json::from_value(serde_json::Value::String(snake))
+        .map_err(|_| CliError::usage(flag, format!("unknown fallback `{name}` (max_clearance, brake)")))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -38,6 +45,8 @@ mod tests {
         assert_eq!(parse_strategy("--strategy", "most-clearance").unwrap(), Strategy::MostClearance);
         assert!(parse_strategy("--strategy", "slowest").is_err());
         assert_eq!(parse_continuation("--continuation", "stop").unwrap(), Continuation::Stop);
+        assert_eq!(parse_fallback("--fallback", "max-clearance").unwrap(), Fallback::MaxClearance);
+        assert!(parse_fallback("--fallback", "hover").is_err());
         assert!(parse_continuation("--continuation", "coast").is_err());
     }
 }

@@ -62,6 +62,12 @@ impl IBox3 {
         Vec3::new(self.x.mid(), self.y.mid(), self.z.mid())
     }
 
+    /// The common part of both boxes, `None` if they are disjoint (exact: no rounding).
+    #[inline]
+    pub fn intersect(self, o: Self) -> Option<Self> {
+        Some(Self { x: self.x.intersect(o.x)?, y: self.y.intersect(o.y)?, z: self.z.intersect(o.z)? })
+    }
+
     /// Whether the point lies in the box.
     #[inline]
     pub fn contains(self, p: Vec3) -> bool {

@@ -4,6 +4,7 @@ mod affine;
 mod cooperative;
 mod obstacle;
 mod predictable;
+mod prediction;
 mod random;
 mod reach_ball;
 #[allow(clippy::module_inception)]
