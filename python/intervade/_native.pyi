@@ -1314,6 +1314,9 @@ class Localiser:
     """
 
     def __init__(self, dt: float, execution: Optional[Dict[str, float]] = None) -> None: ...
+    @staticmethod
+    def of(config: SwarmConfig) -> "Localiser":
+        """A localiser for a robot with these settings (their `dt` and declared execution error)."""
     def localise(self, measured: Measured) -> Measured:
         """The estimate at the time of `measured`: its position box intersected with the
         prediction of the last estimate under the executed command (when that covers the

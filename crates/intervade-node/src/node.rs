@@ -13,7 +13,7 @@ use crate::link::Link;
 use crate::record::{DecisionRecord, NodeLog};
 use intervade::secondary::SensedState;
 use intervade::{AgentState, Command, IBox3, Interval, Vec3};
-use intervade_swarm::{Measured, Robot, Surroundings, Target};
+use intervade_swarm::{Localiser, Measured, Robot, Surroundings, Target};
 use serde::{Deserialize, Serialize};
 
 /// How a node measures, what it assumes of the clocks, and whether it lies.
@@ -42,6 +42,8 @@ pub struct RobotNode<L> {
     /// Robots in the fleet: it stays at rest, announcing, until it has heard from every other.
     fleet: usize,
     body: KinematicBody,
+    /// What it knows of its position: each measurement intersected with the prediction.
+    localiser: Localiser,
     link: Faulty<L>,
     inbox: Inbox,
     settings: NodeSettings,
@@ -71,7 +73,8 @@ impl<L: Link> RobotNode<L> {
         let noise = settings.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
         let body = KinematicBody::new(t0, start, yaw);
         let start = body.state_at(t0);
-        Ok(Self { body, robot, fleet, link, inbox: Inbox::default(), settings, noise, log, start })
+        let localiser = Localiser::of(robot.config())?;
+        Ok(Self { body, localiser, robot, fleet, link, inbox: Inbox::default(), settings, noise, log, start })
     }
 
     /// Its clock at true time `t`.
@@ -113,7 +116,8 @@ impl<L: Link> RobotNode<L> {
             return Ok(None);
         }
         let now = self.clock(t);
-        let own = self.measure(t);
+        let measured = self.measure(t);
+        let own = self.localiser.localise(measured)?;
         let messages = self.inbox.messages();
         let around = Surroundings { messages: &messages, ..Surroundings::default() };
         let (decision, mut message) = self.robot.decide_asynchronous(&own, &around, now, self.settings.clock_offset)?;
@@ -123,6 +127,7 @@ impl<L: Link> RobotNode<L> {
             message.command = Some(Command::new(0.0, self.start.yaw, 0.0));
         }
         self.body.apply(t, applied);
+        self.localiser.executes(applied)?;
         self.link.send(&encode(&message))?;
         let position = self.body.position_at(t);
         if self.log.reached_at.is_none() && (position - self.log.goal).norm() <= self.settings.tolerance {

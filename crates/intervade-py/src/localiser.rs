@@ -3,7 +3,7 @@
 
 use crate::message::PyMeasured;
 use crate::model::PyCommand;
-use crate::swarm_config::swarm_err;
+use crate::swarm_config::{swarm_err, PySwarmConfig};
 use intervade_swarm::Localiser;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -22,6 +22,12 @@ impl PyLocaliser {
     fn new(dt: f64, execution: Option<Bound<'_, PyDict>>) -> PyResult<Self> {
         let e = crate::execution::from_dict("execution", execution.as_ref())?;
         Ok(Self(Localiser::new(dt, e).map_err(swarm_err)?))
+    }
+
+    /// A localiser for a robot with these settings (their `dt` and declared execution error).
+    #[staticmethod]
+    fn of(config: &PySwarmConfig) -> PyResult<Self> {
+        Ok(Self(Localiser::of(&config.0).map_err(swarm_err)?))
     }
 
     /// The estimate at the time of `measured`: its position box intersected with the

@@ -6,6 +6,7 @@
 //! the robots' estimates too (their measurements alone may overlap again, and then no command
 //! of either can be proved).
 
+use crate::config::SwarmConfig;
 use crate::config_check::time;
 use crate::error::SwarmError;
 use crate::measured::{is_same_time, Measured};
@@ -35,6 +36,11 @@ impl Localiser {
             ])
             .map_err(|e| SwarmError::core("", e))?;
         Ok(Self { dt, execution, estimate: None, executing: None })
+    }
+
+    /// A localiser for a robot of this swarm (its `dt` and declared execution error).
+    pub fn of(config: &SwarmConfig) -> Result<Self, SwarmError> {
+        Self::new(config.dt, config.interval.execution).map_err(|e| e.under("config"))
     }
 
     /// Records that from the last estimate on the robot executes `command` for one step.

@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 from typing import Callable, Optional
 
-from intervade import Command, Measured, Message, Robot
+from intervade import Command, Localiser, Measured, Message, Robot
 
 from .body import Body, KinematicBody
 from .codec import decode, encode
@@ -51,6 +51,10 @@ class RobotNode:
         self._log = NodeLog(robot.id, robot.radius, robot.goal, settings)
         yaw = Command.toward(start, robot.goal, 1.0, 1.0).yaw
         self.body: Body = body if body is not None else KinematicBody(t0, start, yaw)
+        # What it knows of its position, each measurement intersected with the prediction;
+        # only for a body that executes its commands as its settings declare (a ROS world may
+        # apply a twist late, which its `slack` covers and the prediction would not).
+        self._localiser = Localiser.of(robot.config) if self.body.slack == 0.0 else None
         # Its state at the start: what a lying node claims.
         self._start = (tuple(start), yaw)
 
@@ -90,6 +94,8 @@ class RobotNode:
             return None
         now = self.clock(t)
         own = self._measure(t)
+        if self._localiser is not None:
+            own = self._localiser.localise(own)
         decision, message = self.robot.decide_asynchronous(
             own, self.inbox.messages(), now=now, clock_offset=self.settings.clock_offset
         )
@@ -99,6 +105,8 @@ class RobotNode:
         if self.settings.lie:
             message = self._parked(now, message)
         self.body.apply(t, applied)
+        if self._localiser is not None:
+            self._localiser.executes(applied)
         self.link.send(encode(message))
         if self._log.reached_at is None and norm(sub(self.body.position_at(t), self._log.goal)) <= self.settings.tolerance:
             self._log.reached_at = t
