@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, given, settings
 
 import intervade as iv
 from test_soundness import command_in, free_of_boxes, in_free_boxes, problem
+from scenario_text import planar_circle
 from truth import Rng, direction, min_distance
 
 FIELDS = ("delay", "speed", "heading", "position", "position_rate")
@@ -229,17 +230,7 @@ seed = 11
 {declared}
 [config.actual_execution]
 {actual}
-[agents]
-radius = 0.5
-speed_max = 2.0
-accel_max = 2.0
-yaw_rate_max = 2.0
-planar = true
-[layout]
-kind = "circle"
-count = 20
-radius = 6.0
-"""
+{planar_circle(20, 6.0)}"""
     sim = iv.Scenario.parse(text, "circle-execution.toml").simulation()
     return sim.run(100)
 

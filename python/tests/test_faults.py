@@ -9,6 +9,7 @@ from typing import List, Tuple
 
 import intervade as iv
 from intervade.node import DecisionRecord, NodeLog, NodeSettings, Segment, account, moving_points_distance
+from scenario_text import planar_circle
 
 RADIUS = 0.5
 
@@ -61,7 +62,7 @@ def test_two_straight_robots_meeting_head_on_are_both_at_fault() -> None:
     assert (m.at_fault_contacts, m.not_at_fault_contacts) == (2, 0), m
 
 
-STOP_CIRCLE = """
+STOP_CIRCLE = f"""
 name = "circle-stop"
 [config]
 horizon = 1.5
@@ -72,17 +73,7 @@ fallback = "brake"
 [config.actual_execution]
 speed = 0.6
 heading = 0.8
-[agents]
-radius = 0.5
-speed_max = 2.0
-accel_max = 2.0
-yaw_rate_max = 2.0
-planar = true
-[layout]
-kind = "circle"
-count = 20
-radius = 6.0
-"""
+{planar_circle(20, 6.0)}"""
 
 
 def test_under_stop_the_proof_of_a_robot_braking_on_fallbacks_stays_in_force() -> None:

@@ -7,6 +7,7 @@ also when the robots execute their commands with the error they declare."""
 from __future__ import annotations
 
 import intervade as iv
+from scenario_text import planar_circle
 
 STOP = 'horizon = 1.5\n[config.interval]\ncontinuation = "stop"\nfallback = "brake"'
 
@@ -26,18 +27,7 @@ goal_tolerance = 0.5
 [config.noise]
 position = 0.05
 {noise}
-[agents]
-radius = 0.5
-speed_max = 2.0
-accel_max = 2.0
-yaw_rate_max = 2.0
-planar = true
-[layout]
-kind = "circle"
-count = 40
-radius = 12.0
-seed = 3
-"""
+{planar_circle(40, 12.0)}"""
     return iv.Scenario.parse(text, "jam.toml").simulation().run(steps)
 
 

@@ -3,6 +3,8 @@
 //! violation); agents whose actual error exceeds their declared one (the negative control)
 //! do not, and the accounting counts it.
 
+mod common;
+
 use intervade_sim::{Metrics, Scenario};
 
 /// Antipodal circle of 20 agents, 100 steps: a crowded centre. `declared` and `actual` are
@@ -18,17 +20,9 @@ seed = 11
 {declared}
 [config.actual_execution]
 {actual}
-[agents]
-radius = 0.5
-speed_max = 2.0
-accel_max = 2.0
-yaw_rate_max = 2.0
-planar = true
-[layout]
-kind = "circle"
-count = 20
-radius = 6.0
-"#
+{circle}
+"#,
+        circle = common::planar_circle(20, 6.0)
     );
     let s = Scenario::parse("circle-execution", &text).unwrap_or_else(|e| panic!("{e}"));
     let mut sim = s.simulation().unwrap();

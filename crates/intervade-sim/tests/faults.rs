@@ -1,6 +1,8 @@
 //! Fault verdicts: each new contact episode gives each controlled agent in it a verdict, at
 //! fault if it was moving during the step the episode began, not at fault if it was at rest.
 
+mod common;
+
 use intervade::Vec3;
 use intervade_sim::geometry::moving_points_distance;
 use intervade_sim::{holonomic, AgentSpec, MethodKind, Metrics, SimConfig, Simulation};
@@ -82,17 +84,9 @@ continuation = "stop"
 fallback = "brake"
 [config.actual_execution]
 {actual}
-[agents]
-radius = 0.5
-speed_max = 2.0
-accel_max = 2.0
-yaw_rate_max = 2.0
-planar = true
-[layout]
-kind = "circle"
-count = 20
-radius = 6.0
-"#
+{circle}
+"#,
+        circle = common::planar_circle(20, 6.0)
     );
     let s = intervade_sim::Scenario::parse("circle-stop", &text).unwrap_or_else(|e| panic!("{e}"));
     s.simulation().unwrap()

@@ -5,6 +5,8 @@
 //! violated, also when the robots execute their commands with the error they declare.
 //! Twin: python/tests/test_localisation.py.
 
+mod common;
+
 use intervade_sim::{Metrics, Scenario};
 
 /// Passive safety: the stop continuation over a horizon that holds the stop.
@@ -29,18 +31,9 @@ goal_tolerance = 0.5
 [config.noise]
 position = 0.05
 {noise}
-[agents]
-radius = 0.5
-speed_max = 2.0
-accel_max = 2.0
-yaw_rate_max = 2.0
-planar = true
-[layout]
-kind = "circle"
-count = 40
-radius = 12.0
-seed = 3
-"#
+{circle}
+"#,
+        circle = common::planar_circle(40, 12.0)
     );
     let s = Scenario::parse("jam", &text).unwrap_or_else(|e| panic!("{e}"));
     s.simulation().unwrap().run(steps).unwrap()
