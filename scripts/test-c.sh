@@ -68,7 +68,7 @@ no_swarm_dependency() {
     ! cargo tree -p intervade-c --no-default-features -e normal --prefix none | grep -E '^(intervade-swarm|rayon) ' >&2
 }
 no_swarm_symbols() {
-    [ -f "$nostd_lib" ] && ! nm -g --defined-only "$nostd_lib" 2>/dev/null | grep -E ' intervade_(swarm|robot)_' >&2
+    [ -f "$nostd_lib" ] && ! nm -g --defined-only "$nostd_lib" 2>/dev/null | grep -E ' intervade_(swarm|robot|localiser)_' >&2
 }
 check build-allocation-free build_allocation_free
 check allocation-free-has-no-swarm-dependency no_swarm_dependency

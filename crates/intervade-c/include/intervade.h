@@ -5,11 +5,12 @@
  * Contract of every function:
  * - It allocates nothing. Every buffer is the caller's: the workspace (see
  *   intervade_workspace_init) and each output. Exception: the swarm part
- *   (intervade_swarm_*, intervade_robot_*), whose state lives in opaque handles the
- *   library allocates (intervade_swarm_new, intervade_robot_new) and frees
- *   (intervade_swarm_free, intervade_robot_free). It is always declared here; its symbols
- *   exist in the default build only (cargo feature `swarm`, which needs std): a library
- *   built with --no-default-features has the allocation-free part alone.
+ *   (intervade_swarm_*, intervade_robot_*, intervade_localiser_*), whose state lives in
+ *   opaque handles the library allocates (intervade_swarm_new, intervade_robot_new,
+ *   intervade_localiser_new) and frees (intervade_swarm_free, intervade_robot_free,
+ *   intervade_localiser_free). It is always declared here; its symbols exist in the
+ *   default build only (cargo feature `swarm`, which needs std): a library built with
+ *   --no-default-features has the allocation-free part alone.
  * - It returns an intervade_status; INTERVADE_STATUS_OK (0) is success. If `error` is
  *   non-NULL it receives the status, the rejected field (a dotted path such as
  *   "secondaries[2].sensed.speed") and the reason, as NUL-terminated text. (The handle
@@ -26,9 +27,10 @@
  *   INTERVADE_STATUS_INVALID_ARGUMENT naming the field, the bound and the value.
  * - No panic or unwinding crosses the boundary: an internal bug is INTERVADE_STATUS_PANIC.
  * - Thread-safe: no global state (but intervade_swarm_decide runs on rayon's global thread
- *   pool). A workspace serves one call at a time, and so does a swarm or robot handle,
- *   enforced: a second call on one while a call runs (from another thread, or re-entrant
- *   from a cost callback) fails with INTERVADE_STATUS_BUSY naming it, and changes nothing.
+ *   pool). A workspace serves one call at a time, and so does a swarm, robot or
+ *   localiser handle, enforced: a second call on one while a call runs (from another
+ *   thread, or re-entrant from a cost callback) fails with INTERVADE_STATUS_BUSY naming
+ *   it, and changes nothing.
  */
 
 #ifndef INTERVADE_H
@@ -552,6 +554,14 @@ typedef enum intervade_model intervade_model;
 typedef int32_t intervade_model;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
+
+/**
+ * Opaque handle to one robot's position estimate from step to step (`Localiser`): its
+ * step `dt`, its declared execution error, its last estimate and the command recorded
+ * since. Made by `intervade_localiser_new`, freed by `intervade_localiser_free`. One call
+ * at a time per handle (a concurrent call fails).
+ */
+typedef struct intervade_localiser intervade_localiser;
 
 /**
  * Opaque handle to one cooperative robot: its id, body, limits, target and settings, and
@@ -1944,6 +1954,46 @@ intervade_status intervade_robot_decision_against(const struct intervade_robot *
                                                   uint64_t *id_out,
                                                   int32_t *model_out,
                                                   struct intervade_error *error);
+
+/**
+ * A localiser for a robot deciding with the settings `*config` (their `dt` and
+ * `interval.execution`, the declared execution error; the whole config is checked: an
+ * error names `config.<field>`). It knows nothing yet: its first estimate is the first
+ * measurement. Returns NULL on failure; `*status` (if non-NULL) receives the status and
+ * `*error` (if non-NULL) the details. Free it with `intervade_localiser_free`.
+ */
+struct intervade_localiser *intervade_localiser_new(const struct intervade_swarm_config *config,
+                                                    intervade_status *status,
+                                                    struct intervade_error *error);
+
+/**
+ * Frees a localiser made by `intervade_localiser_new`. NULL: nothing. The pointer must not
+ * be used afterwards. A handle in use by a call (another thread) is not freed.
+ */
+void intervade_localiser_free(struct intervade_localiser *localiser);
+
+/**
+ * The robot's estimate at `measured->time` into `*out`: the measured position box
+ * intersected with the prediction of the last estimate under the command recorded by
+ * `intervade_localiser_executes`, when that command covers the time since (at most `dt`);
+ * `*measured` itself otherwise (the first call, no command recorded, a late measurement,
+ * or a measurement disjoint from the prediction). Only the position is contracted. The
+ * estimate becomes the last one and the recorded command is cleared. Errors name
+ * `measured.time`, `measured.sensed.position.x`, ...; on failure nothing changes.
+ */
+intervade_status intervade_localiser_localise(struct intervade_localiser *localiser,
+                                              const struct intervade_measured *measured,
+                                              struct intervade_measured *out,
+                                              struct intervade_error *error);
+
+/**
+ * Records that from the last estimate on the robot executes `*command` for one step (the
+ * command it decided at the estimate's time). Errors name `command.speed`, `command.yaw`,
+ * `command.pitch`; on failure nothing changes.
+ */
+intervade_status intervade_localiser_executes(struct intervade_localiser *localiser,
+                                              const struct intervade_command *command,
+                                              struct intervade_error *error);
 
 #ifdef __cplusplus
 }  // extern "C"

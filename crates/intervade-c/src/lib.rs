@@ -67,6 +67,7 @@ pub use workspace::{
 pub use intervade_core as core_api;
 
 // Last: cbindgen keeps the source order, so the swarm part is the header's last section.
-/// The swarm façade and the per-robot decision (`intervade_swarm_*`, `intervade_robot_*`): std, handles.
+/// The swarm façade, the per-robot decision and its localisation (`intervade_swarm_*`,
+/// `intervade_robot_*`, `intervade_localiser_*`): std, handles.
 #[cfg(feature = "swarm")]
 pub mod swarm;

@@ -3,6 +3,7 @@
 //!   (agents, every kind of mover, obstacles, noisy states, several steps and settings);
 //! - the per-robot decision through the ABI is the Rust `Robot`'s, on the same messages,
 //!   movers and obstacles, and its messages round-trip (Rust → C → Rust, and bytes);
+//! - the localiser through the ABI estimates bit for bit as the Rust `Localiser`;
 //! - every error class (NULL pointers, NaN, negative radii and limits, unknown enum codes,
 //!   unknown ids, indices past the end, a handle of the wrong type, a handle in use by
 //!   another thread) returns its status and names its field.
@@ -10,8 +11,8 @@
 #![cfg(feature = "swarm")]
 
 use ::intervade_swarm::{
-    holonomic, AgentDecision, Measured, Message, MethodKind, Mover, MoverMotion, Obstacle, Preference, Robot,
-    Surroundings, Swarm, SwarmConfig, Target, TimedPoint, UndecidedModel,
+    holonomic, AgentDecision, Localiser, Measured, Message, MethodKind, Mover, MoverMotion, Obstacle, Preference,
+    Robot, Surroundings, Swarm, SwarmConfig, Target, TimedPoint, UndecidedModel,
 };
 use intervade_c::swarm::*;
 use intervade_c::{
@@ -19,7 +20,7 @@ use intervade_c::{
     intervade_sensed_state, intervade_status, intervade_vec3, intervade_waypoint,
 };
 use intervade_core::secondary::{Obstacle as Shape, SensedState};
-use intervade_core::{AgentState, Continuation, IBox3, Interval, Limits, Strategy, Vec3};
+use intervade_core::{AgentState, Command, Continuation, ExecutionError, IBox3, Interval, Limits, Strategy, Vec3};
 use std::ptr::{null, null_mut};
 
 use intervade_status::*;
@@ -1400,4 +1401,187 @@ fn a_handle_in_use_by_another_thread_is_refused() {
         assert!(busy > 0, "two threads on one handle met at least once in 2 s");
     }
     intervade_swarm_free(s);
+}
+
+// --- Localisation --------------------------------------------------------------------------
+
+/// The ABI's estimate is the Rust one, bit for bit.
+#[track_caller]
+fn same_measured(c: &intervade_measured, r: &Measured) {
+    let bits = |m: &intervade_measured| {
+        let s = &m.state;
+        let p = &s.position;
+        [m.time, p.x.lo, p.x.hi, p.y.lo, p.y.hi, p.z.lo, p.z.hi, s.speed.lo, s.speed.hi, s.yaw.lo, s.yaw.hi]
+            .into_iter()
+            .chain([s.pitch.lo, s.pitch.hi])
+            .map(f64::to_bits)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits(c), bits(&c_measured(r)));
+}
+
+/// A robot at rest measured with noise (±0.05 m on x and y) for 12 steps, through the ABI
+/// and the Rust `Localiser` made from the same settings; one step without a recorded command
+/// and one late measurement (past `dt`) on the way. Returns the last estimate's x width.
+fn localiser_equals_rust(execution: ExecutionError) -> f64 {
+    let mut config = SwarmConfig { dt: 0.1, horizon: 0.2, ..SwarmConfig::default() };
+    config.interval.execution = execution;
+    let mut c_cfg = c_config(&config);
+    let ExecutionError { delay, speed, heading, position, position_rate } = execution;
+    c_cfg.interval.execution = intervade_execution_error { delay, speed, heading, position, position_rate };
+    let mut e = new_error();
+    let mut status = INTERVADE_STATUS_PANIC;
+    let c = intervade_localiser_new(&c_cfg, &mut status, &mut e);
+    ok(status, &e);
+    assert!(!c.is_null());
+    let mut rust = Localiser::of(&config).unwrap();
+    let truth = AgentState::new(Vec3::new(1.0, -2.0, 0.5), 0.0, 0.3, 0.0).unwrap();
+    let rest = Command::new(0.0, 0.3, 0.0);
+    let c_rest = intervade_c::intervade_command { speed: rest.speed, yaw: rest.yaw, pitch: rest.pitch };
+    let mut noise = Noise(0x5EED_1234);
+    let mut now = 0.0;
+    let mut last = f64::NAN;
+    for step in 0..12 {
+        let m = measured(&truth, now, 0.05, &mut noise);
+        let r = rust.localise(m).unwrap();
+        let mut out = intervade_measured::default();
+        ok(intervade_localiser_localise(c, &c_measured(&m), &mut out, &mut e), &e);
+        same_measured(&out, &r);
+        assert!(r.state.position.contains(truth.position), "step {step}: {r:?}");
+        assert!(r.state.position.x.width() <= m.state.position.x.width(), "step {step}");
+        last = r.state.position.x.width().max(r.state.position.y.width());
+        if step != 4 {
+            rust.executes(rest).unwrap();
+            ok(intervade_localiser_executes(c, &c_rest, &mut e), &e);
+        }
+        now += if step == 8 { 2.5 * config.dt } else { config.dt };
+    }
+    intervade_localiser_free(c);
+    last
+}
+
+#[test]
+fn the_localiser_through_the_abi_localises_as_the_rust_localiser() {
+    // The measurement's box is 0.1 m wide: a robot at rest is narrowed well below it.
+    let exact = localiser_equals_rust(ExecutionError::ZERO);
+    assert!(exact < 0.05, "{exact}");
+    let declared = ExecutionError { delay: 0.02, speed: 0.01, heading: 0.01, position: 0.002, position_rate: 0.001 };
+    let loose = localiser_equals_rust(declared);
+    println!("last estimate width: {exact} m (exact execution), {loose} m (declared execution error)");
+    assert!(loose < 0.1 && loose >= exact, "{loose} (exact: {exact})");
+}
+
+#[test]
+fn the_localiser_reports_null_pointers_nan_bad_handles_and_configs() {
+    let mut e = new_error();
+    let mut status = INTERVADE_STATUS_OK;
+    let d = default_config();
+    // The settings: NULL, and the swarm's checks under `config`.
+    assert!(intervade_localiser_new(null(), &mut status, &mut e).is_null());
+    expect(status, &e, INTERVADE_STATUS_NULL_POINTER, "config");
+    let mut bad = |c: intervade_swarm_config, field: &str| {
+        assert!(intervade_localiser_new(&c, &mut status, &mut e).is_null(), "{field}");
+        expect(status, &e, INTERVADE_STATUS_INVALID_ARGUMENT, field);
+    };
+    bad(intervade_swarm_config { dt: f64::NAN, ..d }, "config.dt");
+    bad(intervade_swarm_config { dt: 0.0, ..d }, "config.dt");
+    bad(intervade_swarm_config { method: 99, ..d }, "config.method");
+    let mut negative = d;
+    negative.interval.execution.speed = -1.0;
+    bad(negative, "config.interval.execution.speed");
+    assert!(intervade_localiser_new(null(), null_mut(), null_mut()).is_null(), "status and error may be NULL");
+
+    let l = intervade_localiser_new(&d, null_mut(), null_mut());
+    assert!(!l.is_null());
+    let state = state_at(Vec3::ZERO);
+    let mut out = intervade_measured::default();
+    let command = intervade_c::intervade_command::default();
+    // NULL pointers, on their parameter.
+    expect(
+        intervade_localiser_localise(null_mut(), &state, &mut out, &mut e),
+        &e,
+        INTERVADE_STATUS_NULL_POINTER,
+        "localiser",
+    );
+    expect(intervade_localiser_localise(l, null(), &mut out, &mut e), &e, INTERVADE_STATUS_NULL_POINTER, "measured");
+    expect(intervade_localiser_localise(l, &state, null_mut(), &mut e), &e, INTERVADE_STATUS_NULL_POINTER, "out");
+    expect(intervade_localiser_executes(null_mut(), &command, &mut e), &e, INTERVADE_STATUS_NULL_POINTER, "localiser");
+    expect(intervade_localiser_executes(l, null(), &mut e), &e, INTERVADE_STATUS_NULL_POINTER, "command");
+    assert_eq!(intervade_localiser_executes(l, null(), null_mut()), INTERVADE_STATUS_NULL_POINTER);
+    intervade_localiser_free(null_mut());
+    // NaN and other bad values, named by the swarm's checks.
+    let nan_time = intervade_measured { time: f64::NAN, ..state };
+    expect(
+        intervade_localiser_localise(l, &nan_time, &mut out, &mut e),
+        &e,
+        INTERVADE_STATUS_INVALID_ARGUMENT,
+        "measured.time",
+    );
+    let mut nan_position = state;
+    nan_position.state.position.x.lo = f64::NAN;
+    expect(
+        intervade_localiser_localise(l, &nan_position, &mut out, &mut e),
+        &e,
+        INTERVADE_STATUS_INVALID_ARGUMENT,
+        "measured.sensed.position.x",
+    );
+    let mut empty = state;
+    empty.state.position.y = intervade_interval { lo: 1.0, hi: 0.0 };
+    expect(
+        intervade_localiser_localise(l, &empty, &mut out, &mut e),
+        &e,
+        INTERVADE_STATUS_INVALID_ARGUMENT,
+        "measured.sensed.position.y",
+    );
+    for (c, field) in [
+        (intervade_c::intervade_command { speed: f64::NAN, ..command }, "command.speed"),
+        (intervade_c::intervade_command { speed: -1.0, ..command }, "command.speed"),
+        (intervade_c::intervade_command { yaw: f64::INFINITY, ..command }, "command.yaw"),
+        (intervade_c::intervade_command { pitch: 2.0, ..command }, "command.pitch"),
+    ] {
+        expect(intervade_localiser_executes(l, &c, &mut e), &e, INTERVADE_STATUS_INVALID_ARGUMENT, field);
+    }
+    // Failed calls changed nothing: the first estimate is the first measurement.
+    ok(intervade_localiser_localise(l, &state, &mut out, &mut e), &e);
+    assert_eq!(out, state);
+
+    // A handle of another type is recognised, not used, and not freed as a localiser; a
+    // localiser is not a robot nor a swarm.
+    let limits = c_limits(&holonomic(1.0, 0.125));
+    let target = c_target(&Target::Goal(Vec3::ZERO));
+    let r = intervade_robot_new(0, 0.3, &limits, &target, &d, null_mut(), null_mut());
+    let s = intervade_swarm_new(&d, null_mut(), null_mut());
+    for other in [r.cast::<intervade_localiser>(), s.cast()] {
+        expect(
+            intervade_localiser_localise(other, &state, &mut out, &mut e),
+            &e,
+            INTERVADE_STATUS_INVALID_ARGUMENT,
+            "localiser",
+        );
+        assert_eq!(
+            text(&e.reason),
+            "is not a live intervade_localiser (freed, or not made by intervade_localiser_new)"
+        );
+        expect(
+            intervade_localiser_executes(other, &command, &mut e),
+            &e,
+            INTERVADE_STATUS_INVALID_ARGUMENT,
+            "localiser",
+        );
+        intervade_localiser_free(other); // not a localiser: left alone
+    }
+    let mut m = intervade_message::default();
+    ok(intervade_robot_announce(r, &state, &mut m, &mut e), &e); // still a live robot
+    expect(intervade_robot_announce(l.cast(), &state, &mut m, &mut e), &e, INTERVADE_STATUS_INVALID_ARGUMENT, "robot");
+    expect(intervade_swarm_decide(l.cast(), 0.0, null_mut(), &mut e), &e, INTERVADE_STATUS_INVALID_ARGUMENT, "swarm");
+    intervade_robot_free(l.cast()); // not a robot: left alone
+    intervade_swarm_free(l.cast());
+    ok(intervade_localiser_executes(l, &command, &mut e), &e); // still a live localiser
+                                                               // A misaligned handle.
+    let odd = (l as usize + 1) as *mut intervade_localiser;
+    expect(intervade_localiser_executes(odd, &command, &mut e), &e, INTERVADE_STATUS_MISALIGNED, "localiser");
+    intervade_localiser_free(odd); // misaligned: nothing
+    intervade_robot_free(r);
+    intervade_swarm_free(s);
+    intervade_localiser_free(l);
 }

@@ -11,6 +11,8 @@
  * 2. Two robots that decide on board (intervade_robot) from each other's messages, copied
  *    through a byte buffer as a middleware would.
  * 3. A few bad inputs, each reported with its status and field.
+ * 4. A robot at rest localising itself (intervade_localiser): each noisy measurement
+ *    intersected with where its last estimate and the command it executed since put it.
  * Every result is asserted; each check prints "ok N - ..." (scripts/test-c.sh runs it).
  *
  * Build: cargo build -p intervade-c --release
@@ -387,11 +389,60 @@ static void bad_inputs(void) {
   intervade_swarm_free(NULL);
 }
 
+static int box_contains(const intervade_ibox3 *b, intervade_vec3 p) {
+  return b->x.lo <= p.x && p.x <= b->x.hi && b->y.lo <= p.y && p.y <= b->y.hi && b->z.lo <= p.z && p.z <= b->z.hi;
+}
+
+/* A robot at rest measured with noise for 10 steps: its estimate always holds the truth and
+ * narrows below the measurement's box. */
+static void localisation(void) {
+  const intervade_swarm_config config = settings();
+  intervade_error err;
+  intervade_status status;
+  intervade_localiser *localiser = intervade_localiser_new(&config, &status, &err);
+  CHECK(localiser != NULL && status == INTERVADE_STATUS_OK, "intervade_localiser_new makes a localiser");
+  const intervade_vec3 truth = v3(1.0, -2.0, 0.0);
+  const intervade_command rest = {0.0, 0.0, 0.0};
+  int contained = 1, never_wider = 1;
+  intervade_measured m, estimate;
+  memset(&m, 0, sizeof m);
+  memset(&estimate, 0, sizeof estimate);
+  for (int step = 0; step < 10; step++) {
+    m = measure(truth, rest, step * DT);
+    MUST_E(intervade_localiser_localise(localiser, &m, &estimate, &err));
+    contained &= box_contains(&estimate.state.position, truth);
+    never_wider &= estimate.state.position.x.hi - estimate.state.position.x.lo <=
+                       m.state.position.x.hi - m.state.position.x.lo &&
+                   estimate.state.position.y.hi - estimate.state.position.y.lo <=
+                       m.state.position.y.hi - m.state.position.y.lo;
+    MUST_E(intervade_localiser_executes(localiser, &rest, &err)); /* it holds still for a step */
+  }
+  const double wx = estimate.state.position.x.hi - estimate.state.position.x.lo;
+  const double wy = estimate.state.position.y.hi - estimate.state.position.y.lo;
+  const double measured_width = m.state.position.x.hi - m.state.position.x.lo;
+  printf("# localisation at rest: estimate %.4f x %.4f m, measurement %.4f m wide\n", wx, wy, measured_width);
+  CHECK(contained, "every estimate holds the true position");
+  CHECK(never_wider, "no estimate is wider than its measurement");
+  CHECK(wx < 0.5 * measured_width && wy < 0.5 * measured_width, "after 10 steps the estimate is much narrower");
+
+  m.time = NAN;
+  status = intervade_localiser_localise(localiser, &m, &estimate, &err);
+  printf("# %s: %s: %s\n", intervade_status_name(status), err.field, err.reason);
+  CHECK(status == INTERVADE_STATUS_INVALID_ARGUMENT && strcmp(err.field, "measured.time") == 0,
+        "a NaN measurement time is INVALID_ARGUMENT on measured.time");
+  status = intervade_localiser_executes(localiser, NULL, &err);
+  CHECK(status == INTERVADE_STATUS_NULL_POINTER && strcmp(err.field, "command") == 0,
+        "a NULL command is NULL_POINTER on command");
+  intervade_localiser_free(localiser);
+  intervade_localiser_free(NULL);
+}
+
 int main(void) {
   printf("# intervade %s\n", intervade_version());
   swarm_swap();
   two_robots();
   bad_inputs();
+  localisation();
   printf("# %d checks passed\n", checks);
   return 0;
 }

@@ -1,4 +1,5 @@
-//! Opaque handles made and freed by the library (`intervade_swarm`, `intervade_robot`).
+//! Opaque handles made and freed by the library (`intervade_swarm`, `intervade_robot`,
+//! `intervade_localiser`).
 //!
 //! A handle is a `Box` handed to C as a pointer. Each carries:
 //! - a tag, so a pointer to something else (or to a freed handle whose memory was not

@@ -1,14 +1,16 @@
-//! The swarm façade and the per-robot decision in C (feature `swarm`, on by default).
+//! The swarm façade, the per-robot decision and its localisation in C (feature `swarm`, on
+//! by default).
 //!
 //! Unlike the rest of the ABI this part allocates (the swarm grows with its agents, a
 //! decision's lists are the swarm's) and needs std (and rayon's thread pool for the
 //! façade's parallel decisions): its state lives behind opaque handles that the library
-//! makes (`intervade_swarm_new`, `intervade_robot_new`) and frees (`intervade_swarm_free`,
-//! `intervade_robot_free`). Everything crossing the boundary is a plain C struct, with
-//! enums as `int32_t` codes checked on entry; results are copied into the caller's structs.
-//! The status codes and `intervade_error` are the rest of the ABI's; field paths are the
-//! swarm's (`agents[3].radius`, `config.interval.buffer`) or the parameter's (`state`,
-//! `messages[2].has_command`).
+//! makes (`intervade_swarm_new`, `intervade_robot_new`, `intervade_localiser_new`) and frees
+//! (`intervade_swarm_free`, `intervade_robot_free`, `intervade_localiser_free`). Everything
+//! crossing the boundary is a plain C struct, with enums as `int32_t` codes checked on
+//! entry; results are copied into the caller's structs. The status codes and
+//! `intervade_error` are the rest of the ABI's; field paths are the swarm's
+//! (`agents[3].radius`, `config.interval.buffer`) or the parameter's (`state`,
+//! `messages[2].has_command`, `measured.time`).
 //!
 //! - `config.rs`: `intervade_swarm_config` (`SwarmConfig`) and its default.
 //! - `state.rs`: `intervade_measured`, `intervade_target`, `intervade_holonomic_limits`.
@@ -18,13 +20,14 @@
 //! - `facade.rs`: `intervade_swarm`, adding, removing and updating its members.
 //! - `decide.rs`: `intervade_swarm_decide` and reading its decisions.
 //! - `robot.rs`: `intervade_robot`, the per-robot decision on messages.
+//! - `localiser.rs`: `intervade_localiser`, a robot's position estimate from step to step.
 //! - `error.rs`: failures with run-time field paths, the panic guard.
 
 mod error;
 mod handles;
 
 // In this order in the header (cbindgen keeps the source order): settings, inputs, outputs,
-// the façade, then the per-robot decision.
+// the façade, then the per-robot decision and its localisation.
 mod config;
 
 mod state;
@@ -38,6 +41,8 @@ mod facade;
 mod decide;
 
 mod robot;
+
+mod localiser;
 
 pub use config::{
     intervade_preference, intervade_swarm_config, intervade_swarm_config_default, intervade_swarm_interval_params,
@@ -53,6 +58,10 @@ pub use facade::{
     intervade_swarm_free, intervade_swarm_new, intervade_swarm_remove, intervade_swarm_set_constant_velocity_mover,
     intervade_swarm_set_goal, intervade_swarm_set_preferred_velocity, intervade_swarm_set_random_mover,
     intervade_swarm_set_state,
+};
+pub use localiser::{
+    intervade_localiser, intervade_localiser_executes, intervade_localiser_free, intervade_localiser_localise,
+    intervade_localiser_new,
 };
 pub use message::intervade_message;
 pub use robot::{
