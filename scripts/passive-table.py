@@ -3,7 +3,8 @@
 
 Usage: passive-table.py OUT_DIR SCENARIO...  (reads OUT_DIR/SCENARIO/{stop,default}*-seed*.json,
 each a list of `intervade compare --json` rows). A row of a table is a method under a mode
-(`stop`: `--continuation stop`; `default`: the scenario's settings), over the seeds found:
+(`stop`: `--continuation stop`; `hold`, from the `default` files: the scenarios' former
+settings, hold over 0.5 s with fallback max_clearance), over the seeds found:
 counts summed, the reached fraction and the makespan averaged. A field missing from any of
 its runs (`at_fault_contacts` and `not_at_fault_contacts` come with newer metrics) is "—".
 """
@@ -24,6 +25,8 @@ COLUMNS = [
     ("empty free set steps", "empty_free_set_steps", "sum"),
 ]
 MODES = ["stop", "default"]
+# How a mode's files are shown.
+SHOWN = {"stop": "stop", "default": "hold"}
 # The methods whose decisions the continuation changes.
 INTERVAL_METHODS = {"bisect", "paving", "seed"}
 
@@ -69,7 +72,7 @@ def table(name, directory):
     ]
     for (method, mode), per_seed in rows.items():
         cells = [cell([r.get(field) for r in per_seed], how) for _, field, how in COLUMNS]
-        shown = mode if method in INTERVAL_METHODS else "—"
+        shown = SHOWN[mode] if method in INTERVAL_METHODS else "—"
         lines.append(f"| {method} | {shown} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -79,7 +82,7 @@ def main(argv):
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
         return 2
     out = Path(argv[1])
-    print("# Passive safety against the default\n")
+    print("# Passive safety against hold\n")
     print("\n".join(table(name, out / name) for name in argv[2:]), end="")
     return 0
 

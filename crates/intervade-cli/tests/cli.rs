@@ -648,9 +648,10 @@ fn simulate_and_compare_reject_bad_input() {
     bad_input(&["simulate", wrong_type.to_str().unwrap_or(""), "--out", out], &["wrong_type.toml", "radius"]);
 }
 
-/// The metrics of one bisect run of a small `pedestrians` with `extra` flags, and stderr.
-fn pedestrians_bisect(extra: &[&str]) -> (Value, String) {
-    let mut args = vec!["compare", "pedestrians", "--agents", "20", "--steps", "40", "--methods", "bisect", "--json"];
+/// The metrics of one bisect run of a small `crossing` (whose default holds) with `extra`
+/// flags, and stderr.
+fn crossing_bisect(extra: &[&str]) -> (Value, String) {
+    let mut args = vec!["compare", "crossing", "--agents", "20", "--steps", "140", "--methods", "bisect", "--json"];
     args.extend_from_slice(extra);
     let o = run(&args);
     assert!(o.status.success(), "{args:?} failed ({:?}): {}", o.status.code(), stderr(&o));
@@ -665,19 +666,19 @@ fn decided(m: &Value) -> Vec<Value> {
 
 #[test]
 fn continuation_and_horizon_override_the_scenario() {
-    let (default, quiet) = pedestrians_bisect(&[]);
+    let (default, quiet) = crossing_bisect(&[]);
     assert!(!quiet.contains("lifted"), "{quiet}");
     // Passive safety lifts the scenario's 0.5 s to 2·dt + speed_max/accel_max = 1.25 s.
-    let (stop, said) = pedestrians_bisect(&["--continuation", "stop"]);
+    let (stop, said) = crossing_bisect(&["--continuation", "stop"]);
     assert!(said.contains("horizon lifted from 0.5 s to 1.25"), "{said}");
     assert_ne!(decided(&stop), decided(&default), "stop decides otherwise than hold");
     // The lifted horizon, given by hand, is the same run, without the notice.
-    let (by_hand, quiet) = pedestrians_bisect(&["--continuation", "stop", "--horizon", "1.2500000000000007"]);
+    let (by_hand, quiet) = crossing_bisect(&["--continuation", "stop", "--horizon", "1.2500000000000007"]);
     assert!(!quiet.contains("lifted"), "{quiet}");
     assert_eq!(decided(&by_hand), decided(&stop));
-    let (longer, _) = pedestrians_bisect(&["--horizon", "1.25"]);
+    let (longer, _) = crossing_bisect(&["--horizon", "1.25"]);
     assert_ne!(decided(&longer), decided(&default), "--horizon is applied");
-    let (brake, quiet) = pedestrians_bisect(&["--continuation", "brake"]);
+    let (brake, quiet) = crossing_bisect(&["--continuation", "brake"]);
     assert!(!quiet.contains("lifted"), "{quiet}");
     assert_ne!(decided(&brake), decided(&default), "brake decides otherwise than hold");
 }
@@ -691,6 +692,11 @@ fn continuation_and_horizon_reject_bad_values() {
     bad_input(&with(&["--horizon", "nan"]), &["--horizon", "finite"]);
     bad_input(&with(&["--horizon", "0.05"]), &["--horizon"]);
     bad_input(&with(&["--continuation", "stop", "--horizon", "0.6"]), &["--horizon", "longest stop", "1.125"]);
+    // `pedestrians` is passive-safe by default: its stop needs the horizon and the fallback too.
+    bad_input(&with(&["--horizon", "0.6"]), &["--horizon", "longest stop", "1.125"]);
+    bad_input(&with(&["--fallback", "hover"]), &["--fallback", "hover", "max_clearance, brake"]);
+    bad_input(&with(&["--fallback", "max_clearance"]), &["--fallback", "brake", "stop"]);
+    ok(&with(&["--continuation", "hold", "--horizon", "0.5", "--fallback", "max-clearance"]));
     let dir = scratch("continuation_needs_rest");
     let moving = dir.join("moving.toml");
     let text = "name = \"m\"\n[agents]\nspeed_min = 0.5\n[layout]\nkind = \"circle\"\ncount = 4\nradius = 10.0\n";

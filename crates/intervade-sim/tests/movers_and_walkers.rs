@@ -180,12 +180,15 @@ fn bad_movers_and_corridor_keys_are_named() {
 
 #[test]
 fn pedestrians_runs_under_an_interval_method_holding_and_stopping() {
-    let hold = Scenario::load("pedestrians").unwrap().with_agents(20).unwrap();
-    let mut stop = hold.clone();
-    let c = &mut stop.config;
-    c.interval.continuation = intervade::Continuation::Stop;
-    c.interval.fallback = intervade::Fallback::Brake;
-    c.horizon = 2.0 * c.dt + 1.5 / 1.5;
+    // Passive safety is the scenario's default; holding is the former one.
+    let stop = Scenario::load("pedestrians").unwrap().with_agents(20).unwrap();
+    let c = &stop.config;
+    assert_eq!((c.interval.continuation, c.horizon), (intervade::Continuation::Stop, 2.0 * c.dt + 1.5 / 1.5));
+    let mut hold = stop.clone();
+    let c = &mut hold.config;
+    c.interval.continuation = intervade::Continuation::Hold;
+    c.interval.fallback = intervade::Fallback::MaxClearance;
+    c.horizon = 0.5;
     for s in [hold, stop] {
         let mut sim = s.simulation().unwrap();
         let m = sim.run(40).unwrap();

@@ -88,7 +88,7 @@ fn continuation_and_horizon(args: &ScenarioArgs, scenario: &mut Scenario) -> Cli
             return Err(CliError::usage(
                 "--horizon",
                 format!(
-                    "must hold the robots' longest stop under --continuation stop: at least {stop} s, got {horizon}"
+                    "must hold the robots' longest stop under the stop continuation: at least {stop} s, got {horizon}"
                 ),
             ));
         }
