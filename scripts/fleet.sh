@@ -50,9 +50,10 @@ for d in sorted(p for p in out.iterdir() if (p / "outcome.json").exists() and p.
     f = run["faults"]
     liar = " (robot 0 lies)" if run["liar"] is not None else ""
     span = f"{o['makespan']:.2f}" if o["makespan"] is not None else "-"
+    # Outcomes from before the verdicts have no at-fault counts ("-").
     # Over ROS the world applies the twists: the premise of the robots' actuation bound.
     twists = f"{r['twists_lost']}, {1000 * r['latest_twist_s']:.0f}" if "twists_lost" in r else "-"
     print(f"| {r['transport']}{liar} | {1000 * f['latency']:.0f} | {100 * f['loss']:.0f}% | {1000 * run['clock_offset']:.0f} | "
-          f"{o['collisions']} | {o['violations']} | {o['at_fault_contacts']} | {o['not_at_fault_contacts']} | {o['reached']}/{o['robots']} | {span} | {o['fallbacks']} | "
+          f"{o['collisions']} | {o['violations']} | {o.get('at_fault_contacts', '-')} | {o.get('not_at_fault_contacts', '-')} | {o['reached']}/{o['robots']} | {span} | {o['fallbacks']} | "
           f"{o['messages_per_robot_second']:.2f} | {o['bytes_per_message']:.0f} | {twists} |")
 PY

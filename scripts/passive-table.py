@@ -23,6 +23,8 @@ COLUMNS = [
     ("reached (mean)", "reached_fraction", "percent"),
     ("makespan s (mean)", "makespan_s", "mean"),
     ("empty free set steps", "empty_free_set_steps", "sum"),
+    # Decisions that dropped an interacting mover at the neighbour cap: no proof against it.
+    ("capped decisions", "neighbour_cap_hits", "sum"),
 ]
 MODES = ["stop", "default"]
 # How a mode's files are shown.
