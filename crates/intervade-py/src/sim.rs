@@ -6,7 +6,7 @@ use crate::json::{to_json, to_py};
 use crate::model::{PyAgentState, PyCommand, PyLimits};
 use crate::swarm_config::merge;
 use intervade_sim::{
-    AgentKind, AgentSpec, Metrics, Path, Scenario, Shape, SimAgent, SimConfig, Simulation, StepReport, TimedPoint,
+    AgentKind, AgentSpec, Metrics, Scenario, Shape, SimAgent, SimConfig, Simulation, StepReport, TimedPoint,
 };
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{IntoPyArray, PyArray2, PyArray3};
@@ -136,19 +136,6 @@ impl PySimConfig {
     }
 }
 
-/// `kind` of an agent as one word.
-fn kind_name(kind: &AgentKind) -> &'static str {
-    match kind {
-        AgentKind::Cooperative => "cooperative",
-        AgentKind::Random => "random",
-        AgentKind::Walker(_) => "walker",
-        AgentKind::Predictable(Path::ConstantVelocity(_)) => "constant_velocity",
-        AgentKind::Predictable(Path::Waypoints(_)) => "waypoints",
-        AgentKind::Static(Shape::Sphere) => "sphere",
-        AgentKind::Static(Shape::Aabb { .. }) => "aabb",
-    }
-}
-
 /// Corners (min, max) of a box, as Python tuples.
 type Corners = ((f64, f64, f64), (f64, f64, f64));
 
@@ -226,7 +213,7 @@ impl PyAgentSpec {
     /// "cooperative", "random", "walker", "constant_velocity", "waypoints", "sphere" or "aabb".
     #[getter]
     fn kind(&self) -> &'static str {
-        kind_name(&self.0.kind)
+        self.0.kind.name()
     }
     /// Start position (x, y, z); a box obstacle's centre.
     #[getter]
@@ -338,7 +325,7 @@ impl From<&SimAgent> for PySimAgent {
         } = a;
         Self {
             id: *id,
-            kind: kind_name(kind),
+            kind: kind.name(),
             state: PyAgentState(*state),
             radius: *radius,
             limits: PyLimits(*limits),

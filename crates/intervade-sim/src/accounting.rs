@@ -73,9 +73,24 @@ impl StepCpu {
     }
 }
 
+/// One pair in contact during a step (what the replay file's contact events show).
+pub(crate) struct PairContact {
+    pub(crate) pair: (usize, usize),
+    /// A proof in force covered the pair: a guarantee violation.
+    pub(crate) violation: bool,
+    /// The pair was not in contact the step before: a new episode.
+    pub(crate) new: bool,
+    /// The controlled agents of a new episode that moved during the step (at fault), and
+    /// those at rest (not at fault); empty when the episode is not new.
+    pub(crate) at_fault: Vec<usize>,
+    pub(crate) not_at_fault: Vec<usize>,
+}
+
 /// What one step's accounting found.
 pub(crate) struct StepContacts {
     pub(crate) contacts: HashSet<(usize, usize)>,
+    /// The pairs of `contacts`, in the order found (deterministic, unlike the set's).
+    pub(crate) pairs: Vec<PairContact>,
     pub(crate) new_collisions: usize,
     pub(crate) violations: usize,
     /// Verdicts on the controlled agents of the new episodes.
@@ -161,7 +176,7 @@ type AgentContacts = (Option<f64>, Vec<((usize, usize), bool)>);
 
 /// Least distance during the step between agent `a` (velocity `va`) and `b` (`vb`): between
 /// centres, or to a box's surface (radius 0).
-fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64 {
+pub(crate) fn pair_distance(a: &SimAgent, va: Vec3, b: &SimAgent, vb: Vec3, dt: f64) -> f64 {
     let p = a.state.position;
     match b.kind {
         AgentKind::Static(Shape::Aabb { min, max }) => segment_box_distance(p, p + va * dt, min, max),
@@ -227,6 +242,7 @@ pub(crate) fn check_step(
         .collect();
     let mut out = StepContacts {
         contacts: HashSet::new(),
+        pairs: Vec::new(),
         new_collisions: 0,
         violations: 0,
         at_fault: 0,
@@ -238,16 +254,21 @@ pub(crate) fn check_step(
         for (pair, violation) in hits {
             if out.contacts.insert(pair) {
                 out.violations += usize::from(violation);
-                if !previous.contains(&pair) {
+                let new = !previous.contains(&pair);
+                let mut contact = PairContact { pair, violation, new, at_fault: Vec::new(), not_at_fault: Vec::new() };
+                if new {
                     out.new_collisions += 1;
                     for k in [pair.0, pair.1].into_iter().filter(|&k| agents[k].is_cooperative()) {
                         if velocity[k].norm() > 0.0 {
-                            out.at_fault += 1;
+                            contact.at_fault.push(k);
                         } else {
-                            out.not_at_fault += 1;
+                            contact.not_at_fault.push(k);
                         }
                     }
+                    out.at_fault += contact.at_fault.len();
+                    out.not_at_fault += contact.not_at_fault.len();
                 }
+                out.pairs.push(contact);
             }
         }
     }
@@ -302,7 +323,7 @@ pub(crate) fn summarise(sim: &Simulation) -> Metrics {
 }
 
 /// Closest point of a static obstacle to `p`, and the obstacle's own radius.
-fn obstacle_closest(o: &SimAgent, p: Vec3) -> (Vec3, f64) {
+pub(crate) fn obstacle_closest(o: &SimAgent, p: Vec3) -> (Vec3, f64) {
     match o.kind {
         AgentKind::Static(Shape::Aabb { min, max }) => {
             let c = Vec3::new(p.x.clamp(min.x, max.x), p.y.clamp(min.y, max.y), p.z.clamp(min.z, max.z));

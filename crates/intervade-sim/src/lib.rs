@@ -24,7 +24,9 @@
 //! - [`Simulation`]: `new(SimConfig)`, `add_agent(AgentSpec) -> AgentId`, `set_goal`,
 //!   `step() -> StepReport`, `run(max_steps) -> Metrics` (stops once every cooperative agent
 //!   has reached its goal), `agents() -> &[SimAgent]`, `metrics()`, `series()`,
-//!   `trajectories()`, `time()`, `steps_done()`, `set_scenario_name`.
+//!   `trajectories()`, `time()`, `steps_done()`, `set_scenario_name`, `record_replay(path)`
+//!   and `finish_replay()` (the replay file, docs/replay.md: [`REPLAY_FILE`],
+//!   [`REPLAY_FORMAT`], [`REPLAY_VERSION`]).
 //! - [`Metrics`] (serde; the JSON keys are its field names), [`StepSeries`], [`StepReport`].
 //! - [`Scenario`]: `load(name_or_path)`, `parse(file, text)`, `BUILTIN` names,
 //!   `simulation()`; errors are [`ScenarioError`] (`file: field: reason`).
@@ -53,6 +55,7 @@ mod members;
 mod metrics;
 mod metrics_table;
 mod reference_orca;
+mod replay;
 mod rng;
 pub mod scenario;
 mod sensing;
@@ -72,6 +75,7 @@ pub use intervade_swarm::{clamp_velocity, holonomic};
 pub use metrics::{quantile, Metrics, StepSeries};
 pub use metrics_table::{metrics_row, metrics_table, TextTable, METRICS_COLUMNS};
 pub use reference_orca::{run_reference_orca, ReferenceOrcaRun};
+pub use replay::{REPLAY_FILE, REPLAY_FORMAT, REPLAY_VERSION};
 pub use scenario::Scenario;
 pub use simulation::{SimAgent, Simulation, StepReport};
 pub use spec::{AgentId, AgentKind, AgentSpec, Path, Shape, TimedPoint, Walk};

@@ -4,10 +4,12 @@ use crate::accounting::{KeptProofs, Totals};
 use crate::config::SimConfig;
 use crate::error::SimError;
 use crate::metrics::{Metrics, StepSeries};
+use crate::replay::ReplayWriter;
 use crate::sensing::History;
 use crate::spec::{AgentId, AgentKind, AgentSpec};
 use intervade::{AgentState, Command, Continuation, Limits, Vec3};
 use intervade_swarm::{Localiser, Swarm};
+use std::path::{Path, PathBuf};
 
 /// An agent as the simulation holds it (read back with [`Simulation::agents`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -96,6 +98,8 @@ pub struct Simulation {
     pub(crate) totals: Totals,
     /// The swarm that decides for the cooperative agents (ids are the agents' indices).
     pub(crate) swarm: Swarm,
+    /// The replay file being written, if asked for.
+    pub(crate) replay: Option<ReplayWriter>,
 }
 
 impl Simulation {
@@ -115,6 +119,7 @@ impl Simulation {
             trajectories: Vec::new(),
             series: StepSeries::default(),
             totals: Totals { kept_proofs, ..Totals::default() },
+            replay: None,
         })
     }
 
@@ -153,6 +158,30 @@ impl Simulation {
         a.reached_at = None;
         a.path_length_at_reach = None;
         Ok(())
+    }
+
+    /// Records the run into a replay file at `path` (created now; docs/replay.md), one line
+    /// per step from the first; call it before the first step, then [`Self::finish_replay`]
+    /// after the last. Without it nothing is recorded and nothing is paid.
+    pub fn record_replay(&mut self, path: impl AsRef<Path>) -> Result<(), SimError> {
+        if self.steps_done > 0 {
+            return Err(SimError::new("replay", "must be asked for before the first step"));
+        }
+        if let Some(r) = &self.replay {
+            return Err(SimError::new("replay", format!("already recorded to {}", r.path().display())));
+        }
+        self.replay = Some(ReplayWriter::create(path.as_ref())?);
+        Ok(())
+    }
+
+    /// Completes the replay file (its header alone if no step was taken) and returns its
+    /// path; `None` if none was being recorded. A replay dropped unfinished is completed
+    /// too, but its errors are lost.
+    pub fn finish_replay(&mut self) -> Result<Option<PathBuf>, SimError> {
+        match self.replay.take() {
+            Some(r) => r.finish(&self.config, &self.scenario, &self.agents).map(Some),
+            None => Ok(None),
+        }
     }
 
     /// One step: sense, decide (in parallel rounds), move, account.

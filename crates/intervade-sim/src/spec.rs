@@ -61,6 +61,22 @@ pub enum AgentKind {
     Static(Shape),
 }
 
+impl AgentKind {
+    /// The kind as one word: "cooperative", "random", "walker", "constant_velocity",
+    /// "waypoints", "sphere" or "aabb" (Python's `AgentSpec.kind`, the replay file's `kind`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            AgentKind::Cooperative => "cooperative",
+            AgentKind::Random => "random",
+            AgentKind::Walker(_) => "walker",
+            AgentKind::Predictable(Path::ConstantVelocity(_)) => "constant_velocity",
+            AgentKind::Predictable(Path::Waypoints(_)) => "waypoints",
+            AgentKind::Static(Shape::Sphere) => "sphere",
+            AgentKind::Static(Shape::Aabb { .. }) => "aabb",
+        }
+    }
+}
+
 /// Everything needed to add an agent.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AgentSpec {

@@ -4,6 +4,7 @@ use crate::accounting::check_step;
 use crate::accounting::StepCpu;
 use crate::config::SimConfig;
 use crate::error::SimError;
+use crate::replay::{StepRecord, Verdict};
 use crate::rng::{stream, Purpose};
 use crate::simulation::{SimAgent, Simulation, StepReport};
 use crate::spec::{AgentKind, Path, Walk};
@@ -65,6 +66,9 @@ fn scripted_command(c: &SimConfig, a: &SimAgent, step: usize, time: f64) -> Comm
 pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
     let started = Instant::now();
     let cpu_start = process_cpu_seconds();
+    if let Some(replay) = &mut sim.replay {
+        replay.start(&sim.config, &sim.scenario, &sim.agents)?;
+    }
     let keep = sim.config.noise.delay_steps + 1;
     sim.history.push(sim.agents.iter().map(|a| a.state).collect(), keep);
     let c = &sim.config;
@@ -99,7 +103,12 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
     let proved: Vec<bool> = decided.iter().map(|d| d.is_some_and(|d| d.proved_free)).collect();
     let cpu_moving = process_cpu_seconds();
     let in_force = sim.totals.kept_proofs.in_force(&decided, &velocity);
-    let contacts = check_step(&sim.agents, &velocity, &in_force, dt, &sim.totals.contacts);
+    let mut contacts = check_step(&sim.agents, &velocity, &in_force, dt, &sim.totals.contacts);
+    // Only for a replay: closest neighbours measured before the move, as the contacts are.
+    let observed = sim.replay.is_some().then(|| {
+        let verdicts: Vec<Option<Verdict>> = decided.iter().map(|d| d.map(Verdict::of)).collect();
+        (crate::replay::closest_neighbours(&sim.agents, &velocity, dt), verdicts)
+    });
     sim.totals.kept_proofs.update(&decided, &velocity);
     let cpu_accounted = process_cpu_seconds();
     let report = StepReport {
@@ -131,5 +140,25 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
             + (decide_s - phases.broad_phase_s - phases.protocol_s - phases.decisions_s).max(0.0),
         accounting_s: cpu_accounted - cpu_moving,
     };
-    crate::advance::record(sim, &report, contacts, micros, cpu, started.elapsed().as_secs_f64())
+    let pairs = core::mem::take(&mut contacts.pairs);
+    let report = crate::advance::record(sim, &report, contacts, micros, cpu, started.elapsed().as_secs_f64())?;
+    if let Some((closest, verdicts)) = observed {
+        let record = StepRecord {
+            step: step + 1,
+            time: report.time,
+            agents: &sim.agents,
+            velocity: &velocity,
+            verdicts: &verdicts,
+            interval_method: sim.config.method.is_interval(),
+            closest: &closest,
+            contacts: &pairs,
+        };
+        let written = sim.replay.as_mut().map_or(Ok(()), |r| r.step(&record));
+        if written.is_err() {
+            // A file missing a line would mislead: it goes.
+            sim.replay.take().map(crate::replay::ReplayWriter::abandon);
+        }
+        written?;
+    }
+    Ok(report)
 }

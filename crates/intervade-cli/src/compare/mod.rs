@@ -6,7 +6,7 @@ use crate::cli_error::{CliError, CliResult};
 use crate::plot::draw_series;
 use crate::run::{
     decision_time_figure, decision_time_series, ensure_dir, min_separation_figure, min_separation_series,
-    run_with_progress, write_json, write_run_outputs,
+    record_replay, run_with_progress, write_json, write_run_outputs,
 };
 use crate::scenario::{load, parse_method, scenario_error};
 use intervade_sim::{compare_with, distinct_methods, metrics_table, CompareOptions, MethodKind, Metrics};
@@ -43,9 +43,13 @@ pub fn run(a: &CompareArgs) -> CliResult<()> {
     // The simulator's comparison; each run here gets a progress bar and, with --out, its files.
     let rows: Vec<Metrics> = compare_with(&scenario, &methods, options, |m, s| {
         let mut sim = s.simulation().map_err(scenario_error)?;
+        let run_dir = a.out.as_ref().map(|dir| dir.join(m.name()));
+        if let Some(dir) = &run_dir {
+            record_replay(dir, &mut sim)?;
+        }
         let metrics = run_with_progress(&mut sim, s.max_steps, m.name())?;
-        if let Some(dir) = &a.out {
-            write_run_outputs(&dir.join(m.name()), &format!("{} / {}", s.name, m.name()), &sim, &metrics)?;
+        if let Some(dir) = &run_dir {
+            write_run_outputs(dir, &format!("{} / {}", s.name, m.name()), &mut sim, &metrics)?;
             separation.push(min_separation_series(m.name(), &sim));
             timing.push(decision_time_series(m.name(), &sim));
         }

@@ -1,5 +1,6 @@
-//! Files of one run in a directory: `metrics.json`, `trajectories.csv`, `series.csv` and
-//! the figures `paths_top.png`, `paths_side.png`, `min_separation.png`, `decision_time.png`.
+//! Files of one run in a directory: `metrics.json`, `trajectories.csv`, `series.csv`,
+//! `replay.jsonl.gz` (written as the run steps, docs/replay.md) and the figures
+//! `paths_top.png`, `paths_side.png`, `min_separation.png`, `decision_time.png`.
 
 use crate::cli_error::{CliError, CliResult};
 use crate::plot::{draw_paths, draw_series, ObstacleShape, PathsData, PathsView, Series, SeriesFigure};
@@ -17,6 +18,8 @@ impl RunFiles {
     pub const TRAJECTORIES: &'static str = "trajectories.csv";
     /// Per-step series.
     pub const SERIES: &'static str = "series.csv";
+    /// Every step of every mover, and the events (docs/replay.md).
+    pub const REPLAY: &'static str = intervade_sim::REPLAY_FILE;
     /// Paths seen from above.
     pub const PATHS_TOP: &'static str = "paths_top.png";
     /// Paths seen from the side.
@@ -30,6 +33,13 @@ impl RunFiles {
 /// Creates `dir` (and parents).
 pub fn ensure_dir(dir: &Path) -> CliResult<()> {
     std::fs::create_dir_all(dir).map_err(|e| CliError::io(dir, &e))
+}
+
+/// Creates `dir` and starts recording the run's replay file there: call it before the
+/// run, then [`write_run_outputs`] after it.
+pub fn record_replay(dir: &Path, sim: &mut Simulation) -> CliResult<()> {
+    ensure_dir(dir)?;
+    sim.record_replay(dir.join(RunFiles::REPLAY)).map_err(|e| CliError::failure(e.to_string()))
 }
 
 fn create(path: &Path) -> CliResult<std::io::BufWriter<std::fs::File>> {
@@ -144,14 +154,17 @@ fn paths_data(sim: &Simulation) -> PathsData {
     data
 }
 
-/// Writes every file of a finished run into `dir`; `title` heads the figures. Returns the
-/// paths written.
-pub fn write_run_outputs(dir: &Path, title: &str, sim: &Simulation, metrics: &Metrics) -> CliResult<Vec<PathBuf>> {
+/// Writes every file of a finished run into `dir` and completes its replay file (started
+/// by [`record_replay`]); `title` heads the figures. Returns the paths written.
+pub fn write_run_outputs(dir: &Path, title: &str, sim: &mut Simulation, metrics: &Metrics) -> CliResult<Vec<PathBuf>> {
     ensure_dir(dir)?;
     let at = |name: &str| dir.join(name);
     write_json(&at(RunFiles::METRICS), metrics)?;
     write_trajectories(&at(RunFiles::TRAJECTORIES), sim)?;
     write_series(&at(RunFiles::SERIES), sim)?;
+    if sim.finish_replay().map_err(|e| CliError::failure(e.to_string()))?.is_none() {
+        return Err(CliError::failure(format!("{}: the run was not recorded", at(RunFiles::REPLAY).display())));
+    }
     let paths = paths_data(sim);
     draw_paths(&at(RunFiles::PATHS_TOP), &format!("{title}: paths (top view)"), PathsView::Top, &paths)?;
     draw_paths(&at(RunFiles::PATHS_SIDE), &format!("{title}: paths (side view)"), PathsView::Side, &paths)?;
@@ -167,6 +180,7 @@ pub fn write_run_outputs(dir: &Path, title: &str, sim: &Simulation, metrics: &Me
         RunFiles::METRICS,
         RunFiles::TRAJECTORIES,
         RunFiles::SERIES,
+        RunFiles::REPLAY,
         RunFiles::PATHS_TOP,
         RunFiles::PATHS_SIDE,
         RunFiles::MIN_SEPARATION,

@@ -1,8 +1,9 @@
-//! `intervade simulate SCENARIO --out DIR`: one run, its metrics, trajectories and figures.
+//! `intervade simulate SCENARIO --out DIR`: one run, its metrics, trajectories, replay and
+//! figures.
 
 use crate::args::SimulateArgs;
 use crate::cli_error::{CliError, CliResult};
-use crate::run::{run_with_progress, write_run_outputs};
+use crate::run::{record_replay, run_with_progress, write_run_outputs};
 use crate::scenario::{load, parse_method, scenario_error};
 use intervade_sim::metrics_table;
 
@@ -15,9 +16,10 @@ pub fn run(a: &SimulateArgs) -> CliResult<()> {
     scenario.config.record_trajectories = true;
     let method = scenario.config.method;
     let mut sim = scenario.simulation().map_err(scenario_error)?;
+    record_replay(&a.out, &mut sim)?;
     let metrics = run_with_progress(&mut sim, scenario.max_steps, method.name())?;
     let title = format!("{} / {}", scenario.name, method.name());
-    let files = write_run_outputs(&a.out, &title, &sim, &metrics)?;
+    let files = write_run_outputs(&a.out, &title, &mut sim, &metrics)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&metrics).map_err(|e| CliError::failure(e.to_string()))?);
         return Ok(());
