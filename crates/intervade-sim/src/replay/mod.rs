@@ -34,16 +34,18 @@ pub(crate) struct ReplayWriter {
     path: PathBuf,
     out: GzEncoder<BufWriter<File>>,
     header_written: bool,
+    /// The line being written (kept: a step line of a large swarm is tens of kilobytes).
+    line: Vec<u8>,
 }
 
 impl ReplayWriter {
     /// Creates (or truncates) the file at `path`.
     pub(crate) fn create(path: &Path) -> Result<Self, SimError> {
         let file = File::create(path).map_err(|e| io_error(path, &e))?;
-        // The default level: level 1 writes a third faster but a file a quarter larger
-        // (docs/replay.md), and the file is read more often than written.
-        let out = GzEncoder::new(BufWriter::new(file), Compression::default());
-        Ok(Self { path: path.to_path_buf(), out, header_written: false })
+        // Level 4: within 2% of the default level's size (6) in well under half its time
+        // (measured in docs/replay.md).
+        let out = GzEncoder::new(BufWriter::new(file), Compression::new(4));
+        Ok(Self { path: path.to_path_buf(), out, header_written: false, line: Vec::new() })
     }
 
     /// The file being written.
@@ -87,11 +89,13 @@ impl ReplayWriter {
         let _ = std::fs::remove_file(path);
     }
 
+    /// The line is serialised whole first: the encoder costs per write, and serde_json
+    /// writes each number and comma apart.
     fn write_line(&mut self, value: &impl serde::Serialize) -> Result<(), SimError> {
-        serde_json::to_writer(&mut self.out, value)
-            .map_err(std::io::Error::from)
-            .and_then(|()| self.out.write_all(b"\n"))
-            .map_err(|e| io_error(&self.path, &e))
+        self.line.clear();
+        serde_json::to_writer(&mut self.line, value).map_err(|e| SimError::new("replay", e.to_string()))?;
+        self.line.push(b'\n');
+        self.out.write_all(&self.line).map_err(|e| io_error(&self.path, &e))
     }
 }
 
