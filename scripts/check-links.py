@@ -58,6 +58,7 @@ OUTPUTS = {
     "metrics.json", "trajectories.csv", "series.csv", "paths_top.png", "paths_side.png",
     "min_separation.png", "decision_time.png", "compare.json", "compare.md",
     "compare_min_separation.png", "compare_decision_time.png", "bench.json", "bench.md",
+    "replay.jsonl.gz",
 }
 
 # Outputs, build products and anything that is not a relative path of the repository.

@@ -6,6 +6,8 @@ look-ahead horizon, and picks one by a strategy. `decide_batch` decides for many
 once, in parallel. `Simulation`, `Scenario`, `simulate` and `compare` run the simulator.
 `Swarm` is the cooperative protocol as a façade (add agents, set their measured states,
 decide for everyone); `Robot` is the same decision on board one robot, from `Message`s.
+`intervade.replay.load` reads a run's replay file (`simulate(..., replay=PATH)`,
+`intervade simulate`), with the standard library alone.
 
 Frames and units: x, y horizontal, z up; SI units; angles in radians. A command is
 (speed, yaw, pitch). The three-valued inclusion result is `Inclusion.FREE` ("1", a proof),
@@ -63,6 +65,8 @@ from ._native import (
     sender_state,
 )
 from . import _native
+# The replay file's reader: standard library only (a copy of it reads replays without intervade).
+from . import replay
 from ._simulate import METHODS, SimResult, compare, metrics_table, simulate
 
 __all__ = [
@@ -96,6 +100,7 @@ __all__ = [
     "decide",
     "decide_batch",
     "metrics_table",
+    "replay",
     "simulate",
     "test_sector_sector",
     # The swarm façade and the per-robot decision.

@@ -937,6 +937,15 @@ class Simulation:
         """Sets the goal of a cooperative agent."""
     def set_scenario_name(self, name: str) -> None:
         """Name reported as `Metrics.scenario`."""
+    def record_replay(self, path: Union[str, "PathLike[str]"]) -> None:
+        """Records the run into a replay file at `path` (gzip-compressed JSON lines, created
+        now; read it with `intervade.replay.load`, format in docs/replay.md), one line per step
+        from the first. Call it before the first step, then `finish_replay` after the last.
+        """
+    def finish_replay(self) -> Optional[str]:
+        """Completes the replay file (its header alone if no step was taken) and returns its
+        path; None if none was being recorded.
+        """
     def step(self) -> StepReport:
         """One step: sense, decide (in parallel rounds), move, account."""
     def run(self, max_steps: int) -> Metrics:

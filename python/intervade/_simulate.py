@@ -27,7 +27,9 @@ class SimResult:
     "min_separation_ratio" (NaN where no pair was within range), "mean_decision_us",
     "wall_time_s", "rounds", "collisions" and "fallbacks" to (steps,) arrays. `kinds`,
     `radii` and `goals` describe the agents by id (`goals[i]` is NaN for agents without one);
-    `aabbs` maps box obstacles' ids to their corners (min, max).
+    `aabbs` maps box obstacles' ids to their corners (min, max). `replay` is the path of the
+    replay file written (`simulate(..., replay=PATH)`; `intervade.replay.load` reads it), else
+    None.
     """
 
     scenario: str
@@ -40,6 +42,7 @@ class SimResult:
     radii: np.ndarray
     goals: np.ndarray
     aabbs: Dict[int, Any] = field(default_factory=dict)
+    replay: Optional[str] = None
 
     @property
     def steps(self) -> int:
@@ -70,6 +73,7 @@ def simulate(
     steps: Optional[int] = None,
     seed: Optional[int] = None,
     record_trajectories: bool = True,
+    replay: Optional[Union[str, "os.PathLike[str]"]] = None,
     **config: Any,
 ) -> SimResult:
     """Runs `scenario` (a standard name, a TOML path or a `Scenario`) with `method` (default:
@@ -77,7 +81,9 @@ def simulate(
     once every cooperative agent has reached its goal).
 
     `seed` and any other `SimConfig` keyword (`dt`, `horizon`, `strategy`, `noise={...}`,
-    `interval={...}`, ...) override the scenario's settings. Returns a `SimResult`.
+    `interval={...}`, ...) override the scenario's settings. `replay` is a path to record the
+    run's replay file to (docs/replay.md; `intervade.replay.load` reads it). Returns a
+    `SimResult`.
     """
     sc = _scenario(scenario)
     changes: Dict[str, Any] = dict(config)
@@ -89,10 +95,13 @@ def simulate(
     cfg: SimConfig = sc.config.replace(**changes)
     sim = sc.replace(config=cfg).simulation()
     budget = sc.max_steps if steps is None else steps
-    return _result(sc.name, sim, sim.run(budget))
+    if replay is not None:
+        sim.record_replay(replay)
+    metrics = sim.run(budget)
+    return _result(sc.name, sim, metrics, replay=sim.finish_replay())
 
 
-def _result(scenario: str, sim: Simulation, metrics: Metrics) -> SimResult:
+def _result(scenario: str, sim: Simulation, metrics: Metrics, replay: Optional[str] = None) -> SimResult:
     """The `SimResult` of a simulation that has run."""
     cfg = sim.config
     agents = sim.agents
@@ -108,6 +117,7 @@ def _result(scenario: str, sim: Simulation, metrics: Metrics) -> SimResult:
         radii=sim.radii(),
         goals=goals,
         aabbs={a.id: a.aabb_corners for a in agents if a.aabb_corners is not None},
+        replay=replay,
     )
 
 

@@ -626,6 +626,20 @@ impl PySimulation {
         self.inner.set_scenario_name(name);
     }
 
+    /// Records the run into a replay file at `path` (gzip-compressed JSON lines, created
+    /// now; read it with `intervade.replay.load`, format in docs/replay.md), one line per step
+    /// from the first. Call it before the first step, then `finish_replay` after the last.
+    fn record_replay(&mut self, path: std::path::PathBuf) -> PyResult<()> {
+        self.inner.record_replay(path).map_err(sim_err)
+    }
+
+    /// Completes the replay file (its header alone if no step was taken) and returns its
+    /// path; None if none was being recorded.
+    fn finish_replay(&mut self) -> PyResult<Option<String>> {
+        let path = self.inner.finish_replay().map_err(sim_err)?;
+        Ok(path.map(|p| p.display().to_string()))
+    }
+
     /// One step: sense, decide (in parallel rounds), move, account.
     fn step(&mut self, py: Python<'_>) -> PyResult<PyStepReport> {
         let inner = &mut self.inner;
