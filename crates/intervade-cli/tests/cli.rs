@@ -32,6 +32,16 @@ fn ok(args: &[&str]) -> String {
     stdout(&o)
 }
 
+/// The lines of a replay file (docs/replay.md), each parsed.
+fn replay_lines(path: &Path) -> Vec<Value> {
+    use std::io::BufRead;
+    let file = std::fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    std::io::BufReader::new(flate2::read::GzDecoder::new(file))
+        .lines()
+        .map(|l| json(&l.unwrap_or_else(|e| panic!("{}: {e}", path.display()))))
+        .collect()
+}
+
 fn json(text: &str) -> Value {
     serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
 }
@@ -471,6 +481,7 @@ fn simulate_writes_its_files() {
         "metrics.json",
         "trajectories.csv",
         "series.csv",
+        "replay.jsonl.gz",
         "paths_top.png",
         "paths_side.png",
         "min_separation.png",
@@ -489,6 +500,12 @@ fn simulate_writes_its_files() {
     assert_eq!(lines.next(), Some("step,agent,x,y,z"));
     let steps = metrics["steps"].as_u64().unwrap_or(0) as usize;
     assert_eq!(lines.count(), 3 * (steps + 1), "one row per agent per step, start included");
+    let replay = replay_lines(&dir.join("replay.jsonl.gz"));
+    assert_eq!(
+        (replay[0]["format"].as_str(), replay[0]["method"].as_str()),
+        (Some("intervade-replay"), Some("bisect"))
+    );
+    assert_eq!(replay.len(), steps + 1, "a header, then one line per step");
 }
 
 #[test]
@@ -608,6 +625,8 @@ fn compare_out_writes_combined_and_per_method_files() {
             dir.join(m).join("metrics.json").is_file() && dir.join(m).join("paths_top.png").is_file(),
             "{m}/ incomplete"
         );
+        let replay = replay_lines(&dir.join(m).join("replay.jsonl.gz"));
+        assert_eq!(replay[0]["method"].as_str(), Some(m), "{m}/replay.jsonl.gz is another run's");
     }
     let rows = json(&std::fs::read_to_string(dir.join("compare.json")).unwrap_or_default());
     assert_eq!(rows.as_array().map(Vec::len), Some(2));

@@ -1,5 +1,6 @@
-//! The same scenario and seed give byte-identical `metrics.json` (timing fields aside) and
-//! `trajectories.csv`, run after run and for 1 and 2 threads (issue 10, "What must show"):
+//! The same scenario and seed give byte-identical `metrics.json` (timing fields aside),
+//! `trajectories.csv` and `replay.jsonl.gz`, run after run and for 1 and 2 threads (issue 10,
+//! "What must show"):
 //! the release binary, run as a user runs it, on small scenarios written here. One of them
 //! starts agents at one point with one velocity (ORCA's degenerate case, item 6).
 
@@ -116,12 +117,13 @@ fn series_without_timings(text: &str) -> String {
 }
 
 /// What one run wrote that must not change: metrics (timings aside), trajectories, series
-/// (timings aside).
+/// (timings aside), the replay file (compressed: it holds no clock).
 #[derive(PartialEq)]
 struct Outputs {
     metrics: String,
     trajectories: String,
     series: String,
+    replay: Vec<u8>,
 }
 
 fn simulate(scenario: &Path, method: &str, threads: &str, out: &Path) -> Outputs {
@@ -138,6 +140,7 @@ fn simulate(scenario: &Path, method: &str, threads: &str, out: &Path) -> Outputs
         metrics: metrics_without_timings(&read(&out.join("metrics.json"))),
         trajectories: read(&out.join("trajectories.csv")),
         series: series_without_timings(&read(&out.join("series.csv"))),
+        replay: std::fs::read(out.join("replay.jsonl.gz")).unwrap_or_else(|e| panic!("no replay.jsonl.gz: {e}")),
     };
     let _ = std::fs::remove_dir_all(out);
     outputs
@@ -161,6 +164,7 @@ fn same_every_time(name: &str, scenario: &str, method: &str) -> serde_json::Valu
             assert_eq!(got.metrics, want.metrics, "{at}: metrics.json differs from the first run");
             assert!(got.trajectories == want.trajectories, "{at}: trajectories.csv differs from the first run");
             assert_eq!(got.series, want.series, "{at}: series.csv differs from the first run");
+            assert!(got.replay == want.replay, "{at}: replay.jsonl.gz differs from the first run");
         }
     }
     let first = first.unwrap_or_else(|| unreachable!("RUNS > 0"));

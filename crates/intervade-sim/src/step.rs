@@ -156,7 +156,9 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
         let written = sim.replay.as_mut().map_or(Ok(()), |r| r.step(&record));
         if written.is_err() {
             // A file missing a line would mislead: it goes.
-            sim.replay.take().map(crate::replay::ReplayWriter::abandon);
+            if let Some(replay) = sim.replay.take() {
+                replay.abandon();
+            }
         }
         written?;
     }

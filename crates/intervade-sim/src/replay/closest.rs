@@ -17,8 +17,10 @@ pub(crate) struct Closest {
 }
 
 /// Keeps the least (ratio, id): ties go to the lower id, whatever the order of the visits.
+/// An infinite ratio (a distance beyond f64) is no neighbour.
 fn offer(best: &mut Option<Closest>, id: usize, ratio: f64) {
     let better = match best {
+        _ if !ratio.is_finite() => false,
         None => true,
         Some(b) => ratio < b.ratio || (ratio == b.ratio && id < b.id),
     };

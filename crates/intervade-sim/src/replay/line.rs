@@ -24,19 +24,31 @@ impl Rounding {
         Rounding { position_m: 1e-3, velocity_m_s: 1e-3, speed_m_s: 1e-3, angle_rad: 1e-4, ratio: 1e-4 };
 }
 
-/// `x` to the nearest multiple of `unit` (a power of ten below 1), written shortest by
-/// serde_json: dividing by the integer `1 / unit` gives the double nearest the decimal.
-/// `+ 0.0` turns -0 into 0.
-fn round(x: f64, unit: f64) -> f64 {
+/// Beyond this many units a double's spacing is at least half a unit: rounding gains nothing,
+/// and scaling could overflow to infinity (which JSON cannot hold).
+const EXACT_BEYOND_UNITS: f64 = 4_503_599_627_370_496.0; // 2^52
+
+/// `x` rounded to a multiple of `unit` (a power of ten below 1) by `to_integer`, written
+/// shortest by serde_json: dividing by the integer `1 / unit` gives the double nearest the
+/// decimal. `+ 0.0` turns -0 into 0.
+fn rounded(x: f64, unit: f64, to_integer: fn(f64) -> f64) -> f64 {
     let scale = (1.0 / unit).round();
-    (x * scale).round() / scale + 0.0
+    if (x * scale).abs() < EXACT_BEYOND_UNITS {
+        to_integer(x * scale) / scale + 0.0
+    } else {
+        x
+    }
+}
+
+/// `x` to the nearest multiple of `unit`.
+fn round(x: f64, unit: f64) -> f64 {
+    rounded(x, unit, f64::round)
 }
 
 /// `x` down to a multiple of `unit`: a separation ratio so rounded is below 1 exactly when
 /// the pair was in contact.
 fn round_down(x: f64, unit: f64) -> f64 {
-    let scale = (1.0 / unit).round();
-    (x * scale).floor() / scale + 0.0
+    rounded(x, unit, f64::floor)
 }
 
 /// What a step line shows of a controlled agent's decision.
@@ -145,5 +157,28 @@ impl StepLine {
             line.events.push(Event::Fallback { agents: fell_back });
         }
         line
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{round, round_down};
+
+    #[test]
+    fn rounded_values_print_as_their_decimals() {
+        let printed = |x: f64| serde_json::to_string(&x).unwrap();
+        assert_eq!(printed(round(12.345_67, 1e-3)), "12.346");
+        assert_eq!(printed(round(-0.000_4, 1e-3)), "0.0", "no -0");
+        assert_eq!(printed(round(-1.234_56, 1e-4)), "-1.2346");
+        assert_eq!(round(1e300, 1e-3), 1e300, "too large to round: kept, never infinite");
+        assert_eq!(round(-4.6e12, 1e-3), -4.6e12);
+    }
+
+    #[test]
+    fn a_ratio_rounds_down_so_contact_stays_below_one() {
+        assert_eq!(round_down(0.999_99, 1e-4), 0.9999);
+        assert_eq!(round_down(1.0, 1e-4), 1.0);
+        assert_eq!(round_down(1.000_09, 1e-4), 1.0);
+        assert_eq!(round_down(2.345_67, 1e-4), 2.3456);
     }
 }
