@@ -67,7 +67,8 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
     let started = Instant::now();
     let cpu_start = process_cpu_seconds();
     if let Some(replay) = &mut sim.replay {
-        replay.start(&sim.config, &sim.scenario, &sim.agents)?;
+        let written = replay.start(&sim.config, &sim.scenario, &sim.agents);
+        abandon_replay_on_error(sim, written)?;
     }
     let keep = sim.config.noise.delay_steps + 1;
     sim.history.push(sim.agents.iter().map(|a| a.state).collect(), keep);
@@ -154,13 +155,18 @@ pub(crate) fn step(sim: &mut Simulation) -> Result<StepReport, SimError> {
             contacts: &pairs,
         };
         let written = sim.replay.as_mut().map_or(Ok(()), |r| r.step(&record));
-        if written.is_err() {
-            // A file missing a line would mislead: it goes.
-            if let Some(replay) = sim.replay.take() {
-                replay.abandon();
-            }
-        }
-        written?;
+        abandon_replay_on_error(sim, written)?;
     }
     Ok(report)
+}
+
+/// `written`, after removing the replay file if it is an error: a file missing a line (or
+/// holding half of one) would mislead.
+fn abandon_replay_on_error(sim: &mut Simulation, written: Result<(), SimError>) -> Result<(), SimError> {
+    if written.is_err() {
+        if let Some(replay) = sim.replay.take() {
+            replay.abandon();
+        }
+    }
+    written
 }

@@ -81,12 +81,15 @@ impl ReplayWriter {
         Ok(self.path)
     }
 
-    /// Removes the file (after a failed write: whatever the error, it lacks a line).
+    /// Removes the file after a failed write (whatever the error, it lacks a line), if it is
+    /// a regular file: never a device or a link the run was pointed at.
     pub(crate) fn abandon(self) {
         let path = self.path.clone();
         drop(self);
-        // Nothing more to report if it cannot go: the write error says what went wrong.
-        let _ = std::fs::remove_file(path);
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| m.file_type().is_file()) {
+            // Nothing more to report if it cannot go: the write error says what went wrong.
+            let _ = std::fs::remove_file(path);
+        }
     }
 
     /// The line is serialised whole first: the encoder costs per write, and serde_json
