@@ -52,8 +52,9 @@ mod tests {
         let p = s.predicted_position(&CommandBox::point(c), 0.125, &ExecutionError::ZERO);
         let centre = Vec3::new(1.0, 2.0, 0.0) + c.velocity() * 0.125;
         assert!(p.contains(centre + Vec3::new(0.05, -0.05, 0.0) * 0.999), "{p:?}");
-        // Only rounding wider than the box it started as.
-        assert!((p.x.width() - 0.1).abs() < 1e-9 && (p.y.width() - 0.1).abs() < 1e-9, "{p:?}");
+        // Only rounding wider than the box it started as (a few ulps of the coordinates).
+        let ulps = 16.0 * Real::EPSILON * 3.0;
+        assert!((p.x.width() - 0.1).abs() < ulps && (p.y.width() - 0.1).abs() < ulps, "{p:?}");
     }
 
     #[test]
