@@ -1335,6 +1335,9 @@ fn unknown_ids_indices_and_handles_are_reported() {
 
 /// A handle serves one call at a time: a call while another thread's runs fails, naming the
 /// handle, instead of racing.
+
+/// How long the two threads of the busy-handle test try to meet.
+const LONGEST: std::time::Duration = std::time::Duration::from_secs(20);
 #[test]
 #[cfg_attr(
     miri,
@@ -1373,16 +1376,17 @@ fn a_handle_in_use_by_another_thread_is_refused() {
     let worker = std::thread::spawn(move || {
         let shared = shared;
         let mut e = new_error();
-        let mut k = 0;
-        while !stop2.load(std::sync::atomic::Ordering::Relaxed) && k < 200 {
+        // Deciding until the other thread has met it (a fixed count could end before that
+        // thread is even scheduled, on a loaded machine), at most 20 s.
+        let start = std::time::Instant::now();
+        while !stop2.load(std::sync::atomic::Ordering::Relaxed) && start.elapsed() < LONGEST {
             let st = intervade_swarm_decide(shared.0, 0.0, null_mut(), &mut e);
             assert!(st == INTERVADE_STATUS_OK || (st == INTERVADE_STATUS_BUSY && text(&e.field) == "swarm"));
-            k += 1;
         }
     });
     let (mut busy, mut fine) = (0, 0);
     let start = std::time::Instant::now();
-    while start.elapsed() < std::time::Duration::from_secs(2) && busy == 0 {
+    while start.elapsed() < LONGEST && busy == 0 {
         let mut n = 0;
         let st = intervade_swarm_decision_count(s, &mut n, &mut e);
         match st {
@@ -1398,7 +1402,7 @@ fn a_handle_in_use_by_another_thread_is_refused() {
     worker.join().unwrap();
     println!("{busy} calls refused while in use, {fine} served");
     if std::thread::available_parallelism().map_or(1, |n| n.get()) > 1 {
-        assert!(busy > 0, "two threads on one handle met at least once in 2 s");
+        assert!(busy > 0, "two threads on one handle met at least once in 20 s");
     }
     intervade_swarm_free(s);
 }
