@@ -1333,11 +1333,11 @@ fn unknown_ids_indices_and_handles_are_reported() {
     intervade_swarm_free(s);
 }
 
-/// A handle serves one call at a time: a call while another thread's runs fails, naming the
-/// handle, instead of racing.
-
 /// How long the two threads of the busy-handle test try to meet.
 const LONGEST: std::time::Duration = std::time::Duration::from_secs(20);
+
+/// A handle serves one call at a time: a call while another thread's runs fails, naming the
+/// handle, instead of racing.
 #[test]
 #[cfg_attr(
     miri,
