@@ -40,6 +40,19 @@ pub(crate) fn show(x: f64) -> String {
 /// it every decision fails, "spans more than 2^20 steps of the secondary's dt").
 pub const MAX_HORIZON_STEPS: f64 = 1_048_576.0;
 
+/// `Ok(())` for a declared execution error: every bound finite and `>= 0` (errors name
+/// `execution.<bound>`; a caller puts them under its own field).
+pub(crate) fn execution(e: &intervade::ExecutionError) -> Result<(), SwarmError> {
+    e.validate_as([
+        "execution.delay",
+        "execution.speed",
+        "execution.heading",
+        "execution.position",
+        "execution.position_rate",
+    ])
+    .map_err(|e| SwarmError::core("", e))
+}
+
 /// `Ok(x)` if `x` is finite, else an error naming `field`.
 pub fn finite(field: &str, x: f64) -> Result<f64, SwarmError> {
     if x.is_finite() {

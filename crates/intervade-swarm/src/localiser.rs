@@ -26,15 +26,7 @@ impl Localiser {
     /// `execution`; it knows nothing yet (its first estimate is the first measurement).
     pub fn new(dt: f64, execution: ExecutionError) -> Result<Self, SwarmError> {
         time("dt", dt)?;
-        execution
-            .validate_as([
-                "execution.delay",
-                "execution.speed",
-                "execution.heading",
-                "execution.position",
-                "execution.position_rate",
-            ])
-            .map_err(|e| SwarmError::core("", e))?;
+        crate::config_check::execution(&execution)?;
         Ok(Self { dt, execution, estimate: None, executing: None })
     }
 

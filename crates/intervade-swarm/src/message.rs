@@ -53,15 +53,7 @@ impl Message {
     pub fn validate(&self, field: &str) -> Result<(), crate::SwarmError> {
         crate::config_check::body(field, self.radius, Some(&self.limits))?;
         self.state.validate("state").map_err(|e| e.under(field))?;
-        self.execution
-            .validate_as([
-                "execution.delay",
-                "execution.speed",
-                "execution.heading",
-                "execution.position",
-                "execution.position_rate",
-            ])
-            .map_err(|e| crate::SwarmError::new(e.field, e.reason).under(field))?;
+        crate::config_check::execution(&self.execution).map_err(|e| e.under(field))?;
         if let Some(c) = self.command {
             Command::checked(c.speed, c.yaw, c.pitch)
                 .map_err(|e| crate::SwarmError::new("command", e.reason).under(field))?;
